@@ -11,6 +11,7 @@ add_library(rtb_lqr
   controller.cpp
   lqr_controller.cpp
   pi_controller.cpp
+  loop_radius.cpp
   least_squares_correction.cpp
   linear_simulator.cpp
   controller_comparison.cpp

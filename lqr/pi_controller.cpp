@@ -1,13 +1,13 @@
 // Position-form discrete PI with back-calculation anti-windup; single-loop and multivariable tunings.
 #include "lqr/pi_controller.h"
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 #include <cmath>
 #include <string>
 #include <utility>
 
 #include "core/error.h"
+#include "lqr/loop_radius.h"
 
 namespace rtb::lqr {
 
@@ -50,20 +50,6 @@ PiController make_single_loop_pi(const Eigen::MatrixXd& Z, const PiTuning& tunin
   return PiController("single_loop_pi", tuning.a * D, tuning.b * D, limits);
 }
 
-namespace {
-
-// Spectral radius of the linear closed loop of plant Y = Y0 + Z F with the PI gains Kp, Ki (no limits).
-double pi_closed_loop_radius(const Eigen::MatrixXd& Z, const Eigen::MatrixXd& Kp, const Eigen::MatrixXd& Ki) {
-  const Eigen::Index n = Z.rows();
-  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(2 * n, 2 * n);
-  M.topLeftCorner(n, n) = Eigen::MatrixXd::Identity(n, n) - Z * (Kp + Ki);
-  M.topRightCorner(n, n) = Z * Kp;
-  M.bottomLeftCorner(n, n).setIdentity();
-  Eigen::EigenSolver<Eigen::MatrixXd> es(M, false);
-  return es.eigenvalues().cwiseAbs().maxCoeff();
-}
-
-}  // namespace
 
 PiTuning detune_single_loop_pi(const Eigen::MatrixXd& Z, const PiTuning& tuning, double gain_margin) {
   if (!(gain_margin >= 1.0)) throw ConfigError("PI detuning: gain margin must be >= 1");
@@ -71,7 +57,7 @@ PiTuning detune_single_loop_pi(const Eigen::MatrixXd& Z, const PiTuning& tuning,
   const auto stable_at = [&](double f) {
     const PiController pi = make_single_loop_pi(Z, PiTuning{f * gain_margin * tuning.a, f * gain_margin * tuning.b},
                                                 limits);
-    return pi_closed_loop_radius(Z, pi.kp(), pi.ki()) < 1.0;
+    return pi_loop_radius(Z, pi.kp(), pi.ki()) < 1.0;
   };
   if (stable_at(1.0)) return tuning;
   double lo = 0.0, hi = 1.0;

@@ -14,6 +14,10 @@ add_library(rtb_verify
   plant_scene.cpp
   validation_suite.cpp
   plate_models.cpp
+  adjustment_plant.cpp
+  adjustment_loop.cpp
+  shape_controller_design.cpp
+  adjustment_campaign.cpp
 )
 target_include_directories(rtb_verify PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rtb_verify PUBLIC rtb_thermal_load rtb_bodies rtb_reflector rtb_lqr rtb_render rtb_core)
@@ -29,6 +33,7 @@ add_executable(rtb
   cli_thermal.cpp
   cli_model.cpp
   cli_deploy.cpp
+  cli_adjust.cpp
 )
 target_link_libraries(rtb PRIVATE rtb_verify rtb_thermal_load rtb_bodies rtb_lqr rtb_core CLI11::CLI11)
 rtb_warnings(rtb)

@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "thermal/mesh_normals.h"
+#include "thermal/season.h"
 #include "thermal/surface_optics.h"
 
 namespace rtb {
@@ -148,12 +149,19 @@ ModelLoadCase thermal_load_case(const StructureModel& model, const thermal::Ther
   return lc;
 }
 
-ModelLoadCase equinox_load_case(const StructureModel& model, double hour) {
+ModelLoadCase orbital_load_case(const StructureModel& model, const thermal::Season& season, double hour) {
   thermal::check_hour(hour);
-  const auto c = make_thermal_case(model, thermal::Season{});
+  const auto c = make_thermal_case(model, season);
   const double t0 = stress_free_temperature(model, c);
   const auto day = thermal::transient_day(c, {hour});
-  return thermal_load_case(model, day.steps.front(), t0, "vernal_equinox_" + std::to_string(hour) + "h");
+  return thermal_load_case(model, day.steps.front(), t0,
+                           std::string(thermal::season_name(season.kind)) + "_" + std::to_string(hour) + "h");
+}
+
+ModelLoadCase equinox_load_case(const StructureModel& model, double hour) {
+  auto lc = orbital_load_case(model, thermal::Season{}, hour);
+  lc.name = "vernal_equinox_" + std::to_string(hour) + "h";
+  return lc;
 }
 
 }  // namespace rtb

@@ -35,6 +35,10 @@ ModelLoadCase thermal_load_case(const StructureModel& model, const thermal::Ther
 thermal::ThermalDay thermal_fields(const thermal::ThermalCase& thermal_case, const std::vector<double>& hours,
                                    thermal::ThermalMethod method = thermal::ThermalMethod::Transient);
 
+// The thermal deformation load of `season` at `hour` (periodic transient, stress-free temperature as the
+// description says). Throws ConfigError for an hour outside [0, 24).
+ModelLoadCase orbital_load_case(const StructureModel& model, const thermal::Season& season, double hour);
+
 // The vernal-equinox thermal deformation load at `hour` (periodic transient, stress-free temperature as the
 // description says): the starting point of closed-loop shape adjustment.
 ModelLoadCase equinox_load_case(const StructureModel& model, double hour = kEquinoxHour);

@@ -1,0 +1,164 @@
+// Closed-loop shape adjustment on the truth plant (issue 6): the loop on the default antenna's lower-left plate
+// from the equinox thermal deformation. The truth plant is geometrically nonlinear, so each assertion that
+// compares it with the linear theory of the loop (lqr/loop_radius.h) carries a linearisation tolerance, derived
+// next to it.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <cmath>
+#include <memory>
+
+#include "bodies/static_solver.h"
+#include "core/spec_json.h"
+#include "lqr/least_squares_correction.h"
+#include "lqr/lqr_controller.h"
+#include "verify/adjustment_loop.h"
+#include "verify/ruze_loss.h"
+#include "verify/shape_controller_design.h"
+#include "verify/thermal_load.h"
+
+namespace rtb {
+namespace {
+
+double rms(const Eigen::VectorXd& v) { return std::sqrt(v.squaredNorm() / double(v.size())); }
+
+// One truth plant per stroke setting, shared by the tests (building and factorising costs about a second).
+struct Rig {
+  std::unique_ptr<TruthPlant> plant;
+  std::unique_ptr<StaticSolver> solver;
+  std::unique_ptr<AdjustmentPlant> adj;
+  MeasuredInfluence influence;
+  ModelLoadCase base;
+};
+
+Rig& rig(bool unlimited) {
+  static std::unique_ptr<Rig> rigs[2];
+  auto& r = rigs[unlimited ? 1 : 0];
+  if (!r) {
+    r = std::make_unique<Rig>();
+    auto spec = default_antenna_spec();
+    if (unlimited) spec = with_unlimited_stroke(std::move(spec));
+    r->plant = std::make_unique<TruthPlant>(build_structure_model(spec));
+    r->solver = std::make_unique<StaticSolver>(*r->plant);
+    r->base = equinox_load_case(r->plant->model());
+    r->adj = std::make_unique<AdjustmentPlant>(*r->solver, r->plant->model(),
+                                               adjustment_set(r->plant->model(), "lower_left"), r->base);
+    r->influence = r->adj->measure_influence();
+  }
+  return *r;
+}
+
+TEST(RuzeLoss, TextbookValues) {
+  // At eps = lambda / (4 pi) the phase term is 1: loss = 10 log10(e) dB exactly; the loss is quadratic in eps.
+  const double f = 30e9, lambda = kSpeedOfLight / f;
+  EXPECT_NEAR(ruze_gain_loss_db(lambda / (4 * M_PI), f), 10 * std::log10(std::exp(1.0)), 1e-12);
+  EXPECT_NEAR(ruze_gain_loss_db(2e-6, f) / ruze_gain_loss_db(1e-6, f), 4.0, 1e-12);
+}
+
+TEST(AdjustmentDesign, RadiusOfAMisscaledModelIsExact) {
+  // Iterated least squares designed on Z / 3 closes e(k+1) = (I - Z 3 Z^-1) e(k) = -2 e(k) on the truth: radius 2,
+  // and 0 on its own model (I - Z Z^+ = 0 for a square invertible Z); eigenvalue rounding ~ 1e-12 at this size.
+  auto& r = rig(true);
+  const Eigen::MatrixXd& Z = r.influence.sensors;
+  const auto limits = plant_force_limits(*r.adj);
+  const auto d = design_shape_controller(ControllerKind::least_squares, Z / 3.0, Z, limits);
+  EXPECT_NEAR(d.radius_on_truth, 2.0, 1e-9);
+  EXPECT_NEAR(d.radius_on_model, 0.0, 1e-9);
+  // LQR on the measured Z: the designer's radius is the truth's.
+  const auto lq = design_shape_controller(ControllerKind::lqr, Z, Z, limits);
+  EXPECT_LT(lq.radius_on_truth, 1.0);
+  EXPECT_DOUBLE_EQ(lq.radius_on_truth, lq.radius_on_model);
+}
+
+TEST(AdjustmentLoop, TruthFollowsTheLinearLoopTheory) {
+  // With unlimited stroke the LQR loop on the truth is e(k) = (I - Z K)^k e(0) plus the plant's nonlinearity.
+  auto& r = rig(true);
+  const Eigen::MatrixXd& Z = r.influence.sensors;
+  auto d = design_shape_controller(ControllerKind::lqr, Z, Z, plant_force_limits(*r.adj));
+  AdjustmentOptions o;
+  o.max_steps = 5;
+  const auto run = run_adjustment(*r.adj, *d.controller, o);
+  ASSERT_EQ(run.adjustments(), 5);
+  const auto* lqr = dynamic_cast<const lqr::LqrController*>(d.controller.get());
+  ASSERT_NE(lqr, nullptr);
+  const Eigen::MatrixXd M = Eigen::MatrixXd::Identity(Z.rows(), Z.rows()) - Z * lqr->gain();
+  Eigen::VectorXd e = run.before().sensors;
+  const double e0 = e.norm();
+  // Linearisation tolerance: the influence was measured about the undeformed state and the loop runs about the
+  // thermally deformed one. The co-rotational elements change their stiffness to first order in the rotations,
+  // here theta ~ |u| / L ~ 600 um / 1 m ~ 1e-3 (max plate rotation of the thermal case); the error of each step's
+  // prediction is then ~ theta times the correction so far (<= |e0|), accumulating over k <= 5 steps with the
+  // loop's contraction. Bound: 5 theta |e0| = 5e-3 |e0|.
+  for (int k = 1; k <= 5; ++k) {
+    e = M * e;
+    RecordProperty("prediction_error_step_" + std::to_string(k), std::to_string((run.steps[k].sensors - e).norm() / e0));
+    EXPECT_LT((run.steps[k].sensors - e).norm(), 5e-3 * e0) << "step " << k;
+  }
+  // The loop converges at its spectral radius: after 5 steps the node RMS is below radius^5 times the start
+  // (a normal-ish M; the margin 2 covers its non-normality) plus the linearisation bound.
+  EXPECT_LT(run.after().rms_nodes, 2 * std::pow(d.radius_on_truth, 5) * run.before().rms_nodes + 5e-3 * rms(run.before().sensors));
+}
+
+TEST(AdjustmentLoop, LeastSquaresBoundIsReachedOnTheTruthAndNotBeaten) {
+  auto& r = rig(true);
+  const auto initial = r.adj->apply(Eigen::VectorXd::Zero(8));
+  const auto b = least_squares_bound(*r.adj, r.influence, initial);
+  // The bound's forces applied to the truth give the predicted panel RMS to the linearisation tolerance
+  // (theta ~ 1e-3 of the correction, which is at most the initial RMS).
+  const auto at = r.adj->apply(b.tau);
+  RecordProperty("bound_mismatch", std::to_string(std::abs(rms(at.panel) - b.rms_panel) / rms(initial.panel)));
+  EXPECT_NEAR(rms(at.panel), b.rms_panel, 2e-3 * rms(initial.panel));
+  // No controller does better over the panel than the least-squares optimum (same tolerance).
+  const Eigen::MatrixXd& Z = r.influence.sensors;
+  auto d = design_shape_controller(ControllerKind::least_squares, Z, Z, plant_force_limits(*r.adj));
+  AdjustmentOptions o;
+  o.max_steps = 3;
+  const auto run = run_adjustment(*r.adj, *d.controller, o);
+  EXPECT_GE(run.after().rms_panel, b.rms_panel - 2e-3 * rms(initial.panel));
+  EXPECT_TRUE(b.within_voltage_limits);
+}
+
+TEST(AdjustmentLoop, StrokeLimitsHoldOnTheTruth) {
+  // The default stacks (-20..120 V) cannot hold the equinox deformation: the unconstrained optimum needs more,
+  // so the loop saturates and every applied voltage stays in the range (to the 1e-12 rounding the plant allows).
+  auto& r = rig(false);
+  const auto initial = r.adj->apply(Eigen::VectorXd::Zero(8));
+  const auto b = least_squares_bound(*r.adj, r.influence, initial);
+  ASSERT_FALSE(b.within_voltage_limits);
+  const Eigen::MatrixXd& Z = r.influence.sensors;
+  auto d = design_shape_controller(ControllerKind::lqr, Z, Z, plant_force_limits(*r.adj));
+  AdjustmentOptions o;
+  o.max_steps = 3;
+  const auto run = run_adjustment(*r.adj, *d.controller, o);
+  bool any_saturated = false;
+  for (const auto& s : run.steps) {
+    EXPECT_GE(s.voltages.minCoeff(), -20.0 - 1e-9);
+    EXPECT_LE(s.voltages.maxCoeff(), 120.0 + 1e-9);
+    any_saturated = any_saturated || s.saturated;
+  }
+  EXPECT_TRUE(any_saturated);
+  EXPECT_NEAR(run.after().max_abs_voltage, 120.0, 1e-9);
+}
+
+TEST(AdjustmentLoop, NoiseIsDeterministicPerSeed) {
+  auto& r = rig(true);
+  const Eigen::MatrixXd& Z = r.influence.sensors;
+  AdjustmentOptions o;
+  o.max_steps = 2;
+  o.noise_rms_m = 1e-6;
+  const auto run_with = [&](unsigned long long seed) {
+    auto d = design_shape_controller(ControllerKind::lqr, Z, Z, plant_force_limits(*r.adj));
+    o.noise_seed = seed;
+    return run_adjustment(*r.adj, *d.controller, o);
+  };
+  const auto a = run_with(7), b = run_with(7), c = run_with(8);
+  EXPECT_EQ(a.after().sensors, b.after().sensors);  // bitwise: same seed, same numbers
+  EXPECT_NE(a.after().sensors, c.after().sensors);
+  // Noise of 1 um on each of 8 nodes enters the loop once per step: the final error differs between seeds by
+  // about that much, far less than the initial hundreds of micrometres.
+  EXPECT_LT((a.after().sensors - c.after().sensors).norm(), 10e-6 * std::sqrt(8.0));
+}
+
+}  // namespace
+}  // namespace rtb

@@ -1,0 +1,77 @@
+// The shape-adjustment campaign of issue 6 on one description: the base deformation, the truth plant's measured
+// influence of every actuator (measured once, sliced per plate), the approximate models of each plate
+// (verify/plate_models.h, built once per plate on demand), and one closed loop per (actuator set, controller,
+// model). A loop whose spectral radius on the truth is >= 1 is refused unless forced: it would diverge.
+// The whole antenna ("all") uses the measured Z of all actuators, or the per-plate approximate models side by
+// side (block diagonal: the paper models each plate on its own).
+#pragma once
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "verify/adjustment_loop.h"
+#include "verify/plate_models.h"
+#include "verify/shape_controller_design.h"
+
+namespace rtb {
+
+// "paper", "modal", "modal_pair" or "measured"; throws ConfigError otherwise.
+void check_model_key(const std::string& key);
+
+struct AdjustmentCaseOptions {
+  AdjustmentOptions loop;
+  ControllerSettings design;
+  bool force = false;             // run a loop that the radius check says diverges
+  int mode_count = 40;            // modes exported for the approximate models
+};
+
+struct AdjustmentCase {
+  std::string set, controller, model;
+  bool refused = false;
+  std::string refusal;            // why it was not run
+  double radius_on_model = 0, radius_on_truth = 0;
+  std::string design_note;
+  AdjustmentRun run;              // empty steps when refused
+  LeastSquaresBound bound;        // over the panel of the set
+};
+
+class AdjustmentCampaign {
+ public:
+  // `base`: the initial deformation load (the equinox thermal case by default, verify/thermal_load.h).
+  AdjustmentCampaign(TruthPlant& plant, StaticSolver& solver, ModelLoadCase base);
+
+  AdjustmentCase run(const std::string& set, ControllerKind controller, const std::string& model,
+                     const AdjustmentCaseOptions& options);
+
+  // The truth's measured influence of the set (sliced from the whole antenna's, measured on first use).
+  MeasuredInfluence influence(const AdjustmentSet& set);
+  // Z of `model` for the set's sensors and actuators [m/N].
+  Eigen::MatrixXd model_z(const AdjustmentSet& set, const std::string& model, int mode_count);
+  const ModelLoadCase& base() const { return base_; }
+
+ private:
+  TruthPlant& plant_;
+  StaticSolver& solver_;
+  ModelLoadCase base_;
+  std::optional<AdjustmentSet> all_;
+  std::optional<MeasuredInfluence> all_influence_;
+  std::map<std::string, PlateModels> plate_models_;
+};
+
+// The issue-6 JSON of one case: {"plate", "controller", "model", "adjustments", "rms_nodes_before_m",
+// "rms_nodes_after_m", "rms_panel_before_m", "rms_panel_after_m", "max_voltage_v", "steps": [{"k", "rms_nodes_m",
+// "rms_panel_m", "max_voltage_v", "ruze_loss_db", "saturated"}], "spectral_radius_truth", "least_squares_bound"}.
+nlohmann::json adjustment_json(const AdjustmentCase& c);
+
+// Figure 7 as CSV: step k, then the normal displacement [um] of each sensor node (header: actuator names).
+std::string sensor_history_csv(const AdjustmentCase& c, const StructureModel& model, const AdjustmentSet& set);
+// Every panel node per step: node label, x, y [m], then the normal displacement [um] at each step.
+std::string panel_history_csv(const AdjustmentCase& c, const StructureModel& model, const AdjustmentSet& set);
+// One Markdown table row per case: set, controller, model, radius, adjustments, RMS before/after at the nodes and
+// over the panel with reductions, max voltage, saturation, least-squares panel bound.
+std::string adjustment_markdown_table(const std::vector<AdjustmentCase>& cases);
+
+}  // namespace rtb
