@@ -18,6 +18,7 @@ add_library(rtb_verify
   adjustment_loop.cpp
   shape_controller_design.cpp
   adjustment_campaign.cpp
+  report_adjustment.cpp
 )
 target_include_directories(rtb_verify PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rtb_verify PUBLIC rtb_thermal_load rtb_bodies rtb_reflector rtb_lqr rtb_render rtb_core)

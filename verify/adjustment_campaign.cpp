@@ -6,16 +6,11 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "verify/number_text.h"
 
 namespace rtb {
 
 namespace {
-
-std::string num(double v, int digits = 3) {
-  std::ostringstream s;
-  s << std::setprecision(digits) << v;
-  return s.str();
-}
 
 std::string pct(double before, double after) {
   if (!(before > 0)) return "-";
@@ -86,7 +81,7 @@ AdjustmentCase AdjustmentCampaign::run(const std::string& set_name, ControllerKi
   if (!(design.radius_on_truth < 1.0) && !o.force) {
     c.refused = true;
     c.refusal = "the loop of " + c.controller + " designed on the " + model + " model has spectral radius " +
-                num(design.radius_on_truth, 4) + " >= 1 with the truth plant's measured Z of " + set.label +
+                number_text(design.radius_on_truth, 4) + " >= 1 with the truth plant's measured Z of " + set.label +
                 ": it would diverge (pass --force to run it anyway)";
     c.bound = least_squares_bound(plant, inf, plant.apply(Eigen::VectorXd::Zero(Eigen::Index(set.actuators.size()))));
     return c;
@@ -172,9 +167,9 @@ std::string adjustment_markdown_table(const std::vector<AdjustmentCase>& cases) 
        "reduction | panel before [um] | panel after [um] | reduction | LSQ panel bound [um] | max V | saturated |\n"
        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : cases) {
-    s << "| " << c.set << " | " << c.controller << " | " << c.model << " | " << num(c.radius_on_truth, 4) << " | ";
+    s << "| " << c.set << " | " << c.controller << " | " << c.model << " | " << number_text(c.radius_on_truth, 4) << " | ";
     if (c.refused) {
-      s << "refused (diverges) | | | | | | | " << num(c.bound.rms_panel * 1e6) << " | | |\n";
+      s << "refused (diverges) | | | | | | | " << number_text(c.bound.rms_panel * 1e6) << " | | |\n";
       continue;
     }
     const auto& r = c.run;
@@ -184,10 +179,10 @@ std::string adjustment_markdown_table(const std::vector<AdjustmentCase>& cases) 
       vmax = std::max(vmax, st.max_abs_voltage);
       saturated += st.saturated ? 1 : 0;
     }
-    s << r.adjustments() << " | " << num(r.before().rms_nodes * 1e6) << " | " << num(r.after().rms_nodes * 1e6)
-      << " | " << pct(r.before().rms_nodes, r.after().rms_nodes) << " | " << num(r.before().rms_panel * 1e6) << " | "
-      << num(r.after().rms_panel * 1e6) << " | " << pct(r.before().rms_panel, r.after().rms_panel) << " | "
-      << num(c.bound.rms_panel * 1e6) << " | " << num(vmax) << " | " << saturated << " of " << r.adjustments()
+    s << r.adjustments() << " | " << number_text(r.before().rms_nodes * 1e6) << " | " << number_text(r.after().rms_nodes * 1e6)
+      << " | " << pct(r.before().rms_nodes, r.after().rms_nodes) << " | " << number_text(r.before().rms_panel * 1e6) << " | "
+      << number_text(r.after().rms_panel * 1e6) << " | " << pct(r.before().rms_panel, r.after().rms_panel) << " | "
+      << number_text(c.bound.rms_panel * 1e6) << " | " << number_text(vmax) << " | " << saturated << " of " << r.adjustments()
       << " |\n";
   }
   return s.str();

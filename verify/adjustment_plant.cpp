@@ -108,13 +108,31 @@ Eigen::VectorXd AdjustmentPlant::force_bound(bool upper) const {
   return f;
 }
 
-PlantMeasurement AdjustmentPlant::solve(const ModelLoadCase& load) {
-  const auto r = solver_.solve(load);
+namespace {
+
+void check_no_clamps(const StaticResult& r) {
   if (!r.clamps.empty()) {
     throw ModelError("adjustment: actuator " + r.clamps[0].actuator + " was commanded " +
                      std::to_string(r.clamps[0].commanded) + " V, outside its range; the controller's limits "
                      "should have prevented this");
   }
+}
+
+}  // namespace
+
+StaticResult AdjustmentPlant::equilibrium(const Eigen::VectorXd& tau) {
+  auto r = solver_.solve(load_for(tau));
+  check_no_clamps(r);
+  return r;
+}
+
+PlantMeasurement AdjustmentPlant::solve(const ModelLoadCase& load) {
+  const auto r = solver_.solve(load);
+  check_no_clamps(r);
+  return measure(r);
+}
+
+PlantMeasurement AdjustmentPlant::measure(const StaticResult& r) const {
   PlantMeasurement m;
   m.newton_iterations = r.iterations;
   m.sensors.resize(Eigen::Index(set_.sensor_nodes.size()));
@@ -129,7 +147,7 @@ PlantMeasurement AdjustmentPlant::solve(const ModelLoadCase& load) {
   return m;
 }
 
-PlantMeasurement AdjustmentPlant::apply(const Eigen::VectorXd& tau) {
+ModelLoadCase AdjustmentPlant::load_for(const Eigen::VectorXd& tau) const {
   if (tau.size() != Eigen::Index(set_.actuators.size()))
     throw ModelError("adjustment: " + std::to_string(tau.size()) + " actuator forces for " +
                      std::to_string(set_.actuators.size()) + " actuators of " + set_.label);
@@ -147,8 +165,10 @@ PlantMeasurement AdjustmentPlant::apply(const Eigen::VectorXd& tau) {
         : (v < p.voltage_min && v >= p.voltage_min - slack) ? p.voltage_min
                                                             : v;
   }
-  return solve(load);
+  return load;
 }
+
+PlantMeasurement AdjustmentPlant::apply(const Eigen::VectorXd& tau) { return measure(equilibrium(tau)); }
 
 MeasuredInfluence AdjustmentPlant::measure_influence(double probe) {
   if (!(probe > 0) || !std::isfinite(probe)) throw ConfigError("influence probe force must be positive");

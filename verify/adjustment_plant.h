@@ -57,6 +57,8 @@ class AdjustmentPlant {
   // Equilibrium under the base load and total blocked forces `tau` [N] (one per actuator of the set).
   // Throws ModelError if a voltage falls outside the stack's range (the controller's limits prevent that).
   PlantMeasurement apply(const Eigen::VectorXd& tau);
+  // The same equilibrium as the solver's full result (every node's displacement, for snapshots).
+  StaticResult equilibrium(const Eigen::VectorXd& tau);
 
   // One static solve per actuator with `probe` N and no base load, divided by `probe` (linear response).
   MeasuredInfluence measure_influence(double probe = 100.0);
@@ -72,6 +74,8 @@ class AdjustmentPlant {
 
  private:
   PlantMeasurement solve(const ModelLoadCase& load);
+  PlantMeasurement measure(const StaticResult& r) const;
+  ModelLoadCase load_for(const Eigen::VectorXd& tau) const;
   Eigen::VectorXd force_bound(bool upper) const;
   StaticSolver& solver_;
   const StructureModel& model_;

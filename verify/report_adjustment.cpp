@@ -1,0 +1,174 @@
+// The main job's shape-adjustment section (see report_adjustment.h).
+#include "verify/report_adjustment.h"
+
+#include <algorithm>
+#include <iomanip>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "verify/number_text.h"
+#include "render/line_plot.h"
+#include "verify/adjustment_campaign.h"
+#include "verify/plant_scene.h"
+#include "verify/thermal_load.h"
+
+namespace rtb {
+
+namespace {
+
+// Figure 7: the normal displacement of every sensor node against the adjustment step.
+void figure7(const AdjustmentCase& c, const StructureModel& model, const std::filesystem::path& file,
+             const std::string& title) {
+  const auto set = adjustment_set(model, c.set);
+  render::LinePlotSpec plot;
+  plot.title = title;
+  plot.x_label = "Adjustment step";
+  plot.y_label = "Normal displacement [um]";
+  const Eigen::Index n = Eigen::Index(c.run.steps.size());
+  const Eigen::VectorXd k = Eigen::VectorXd::LinSpaced(n, 0.0, double(n - 1));
+  for (std::size_t i = 0; i < set.actuators.size(); ++i) {
+    Eigen::VectorXd y(n);
+    for (Eigen::Index s = 0; s < n; ++s) y[s] = c.run.steps[std::size_t(s)].sensors[Eigen::Index(i)] * 1e6;
+    plot.series.push_back({model.actuators[set.actuators[i]].name, k, y});
+  }
+  render::write_line_plot(file, plot);
+}
+
+void rms_plot(const std::vector<AdjustmentCase>& cases, const std::filesystem::path& file, const std::string& title) {
+  render::LinePlotSpec plot;
+  plot.title = title;
+  plot.x_label = "Adjustment step";
+  plot.y_label = "RMS normal displacement [um]";
+  plot.log_y = true;
+  for (const auto& c : cases) {
+    if (c.refused) continue;
+    const Eigen::Index n = Eigen::Index(c.run.steps.size());
+    Eigen::VectorXd k = Eigen::VectorXd::LinSpaced(n, 0.0, double(n - 1)), nodes(n), panel(n);
+    for (Eigen::Index s = 0; s < n; ++s) {
+      nodes[s] = std::max(c.run.steps[std::size_t(s)].rms_nodes * 1e6, 1e-3);
+      panel[s] = std::max(c.run.steps[std::size_t(s)].rms_panel * 1e6, 1e-3);
+    }
+    plot.series.push_back({c.controller + "/" + c.model + " nodes", k, nodes});
+    plot.series.push_back({c.controller + "/" + c.model + " panel", k, panel});
+  }
+  render::write_line_plot(file, plot);
+}
+
+void snapshots(Report& rep, AdjustmentPlant& adj, const AdjustmentCase& c, render::SnapshotRenderer& renderer,
+               const std::string& stem) {
+  const auto& model = adj.model();
+  const auto set = adj.set();
+  const auto before = adj.equilibrium(Eigen::VectorXd::Zero(Eigen::Index(set.actuators.size())));
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(Eigen::Index(set.actuators.size()));
+  // The final forces: the last step's voltages through Eq. 16.
+  tau = c.run.after().voltages.cwiseQuotient(adj.volts_per_newton());
+  const auto after = adj.equilibrium(tau);
+  auto scene_before = plant_scene(model, before.displacement, set.plates);
+  auto scene_after = plant_scene(model, after.displacement, set.plates);
+  render::SnapshotOptions o;
+  o.deformation_scale = render::auto_deformation_scale(scene_before);
+  o.range = render::RangeMode::fixed;
+  const double m = c.run.before().panel.cwiseAbs().maxCoeff() * 1e6;
+  o.range_min = -m;
+  o.range_max = m;
+  o.field_label = "Normal displacement";
+  o.title = c.set + ": equinox deformation before adjustment";
+  renderer.render_to_png(scene_before, o, rep.dir / (stem + "_before.png"));
+  o.title = c.set + ": after " + std::to_string(c.run.adjustments()) + " " + c.controller + " adjustments";
+  renderer.render_to_png(scene_after, o, rep.dir / (stem + "_after.png"));
+  rep.md << "![" << c.set << " before](" << stem << "_before.png) ![" << c.set << " after](" << stem << "_after.png)\n\n";
+}
+
+}  // namespace
+
+void adjustment_section(Report& rep, const StructureSpec& spec, TruthPlant& plant, StaticSolver& solver,
+                        render::SnapshotRenderer* renderer) {
+  const auto& model = plant.model();
+  if (model.actuators.empty()) return;
+  Report::progress("shape adjustment: equinox thermal case, influence of every actuator");
+  const auto base = equinox_load_case(model);
+  AdjustmentCampaign campaign(plant, solver, base);
+  AdjustmentCaseOptions co;
+  auto& js = rep.json["adjustment"];
+  js["initial_load"] = base.name;
+
+  std::vector<AdjustmentCase> limited;
+  for (const auto& p : spec.plates) {
+    Report::progress("shape adjustment: LQR on " + p.name + " with the description's stacks");
+    bool has = false;
+    for (const auto& a : model.actuators) has = has || model.spec.plates[a.plate].name == p.name;
+    if (has) limited.push_back(campaign.run(p.name, ControllerKind::lqr, "measured", co));
+  }
+  Report::progress("shape adjustment: LQR on the whole antenna with the description's stacks");
+  limited.push_back(campaign.run("all", ControllerKind::lqr, "measured", co));
+  for (const auto& c : limited) js["description_stacks"].push_back(adjustment_json(c));
+
+  Report::progress("shape adjustment: unlimited stroke (a second truth plant)");
+  TruthPlant plant_u(build_structure_model(with_unlimited_stroke(spec)));
+  StaticSolver solver_u(plant_u);
+  AdjustmentCampaign campaign_u(plant_u, solver_u, base);
+  std::vector<AdjustmentCase> unlimited;
+  // The paper's plate when the description has it with actuators, else the first plate that has actuators.
+  std::string paper_plate = limited.front().set;
+  for (const auto& c : limited) {
+    if (c.set == "lower_left") paper_plate = c.set;
+  }
+  for (const std::string& set : {paper_plate, std::string("all")}) {
+    for (auto k : all_controller_kinds()) {
+      Report::progress("shape adjustment, unlimited stroke: " + set + ", " + controller_key(k) + " on the measured model");
+      unlimited.push_back(campaign_u.run(set, k, "measured", co));
+    }
+  }
+  for (const char* m : {"paper", "modal", "modal_pair"}) {
+    Report::progress("shape adjustment, unlimited stroke: " + paper_plate + ", LQR on the " + m + " model");
+    unlimited.push_back(campaign_u.run(paper_plate, ControllerKind::lqr, m, co));
+  }
+  for (const auto& c : unlimited) js["unlimited_stroke"].push_back(adjustment_json(c));
+
+  rep.md << "## Shape adjustment from the equinox thermal deformation\n\n"
+         << "The loop of the paper's Section 4 on the truth plant (docs/adjustment.md): the sensor nodes are the "
+            "actuators' reflector nodes, the controller's accumulated forces are applied as voltages (Eq. 16) and the "
+            "equilibrium is solved each step; " << co.loop.max_steps << " adjustments. Panel = every surface node of "
+            "the plate(s); LSQ bound = the least-squares optimum over the panel with these actuators (unconstrained "
+            "voltages). Ruze loss at " << number_text(co.loop.ruze_frequency_hz / 1e9) << " GHz in report.json.\n\n"
+         << "### With the description's stacks (voltage range limits the stroke)\n\n"
+         << adjustment_markdown_table(limited) << "\n"
+         << "### Stroke limit lifted (what stacks of unlimited stroke would do)\n\n"
+         << adjustment_markdown_table(unlimited) << "\n";
+
+  for (const auto& c : unlimited) {
+    if (c.refused) continue;
+    const auto set = adjustment_set(plant_u.model(), c.set);
+    const std::string stem = "adjust_" + c.set + "_" + c.controller + "_" + c.model;
+    write_file_atomic(rep.dir / (stem + "_nodes.csv"), sensor_history_csv(c, plant_u.model(), set));
+  }
+  if (!renderer) return;
+  const auto& fig = unlimited.front();
+  if (!fig.refused) {
+    figure7(fig, plant_u.model(), rep.dir / "figure7_nodes.png",
+            "Figure 7: " + fig.set + " nodes, LQR on the measured Z (unlimited stroke)");
+    rep.md << "![Figure 7](figure7_nodes.png)\n\n";
+  }
+  if (!limited.empty() && !limited.front().refused) {
+    const auto& c = *std::find_if(limited.begin(), limited.end(), [&](const auto& x) { return x.set == paper_plate; });
+    figure7(c, model, rep.dir / "figure7_nodes_stacks.png",
+            "Figure 7: " + c.set + " nodes, LQR, description's stacks (-20..120 V)");
+    rep.md << "![Figure 7 with the stacks' range](figure7_nodes_stacks.png)\n\n";
+  }
+  std::vector<AdjustmentCase> plate_cases;
+  for (const auto& c : unlimited) {
+    if (c.set == paper_plate) plate_cases.push_back(c);
+  }
+  rms_plot(plate_cases, rep.dir / "adjustment_rms.png", "RMS against step: " + paper_plate + " (unlimited stroke)");
+  rep.md << "![RMS against step](adjustment_rms.png)\n\n";
+  for (const std::string& set : {paper_plate, std::string("all")}) {
+    const auto it = std::find_if(unlimited.begin(), unlimited.end(), [&](const auto& x) {
+      return x.set == set && x.controller == "lqr" && x.model == "measured" && !x.refused;
+    });
+    if (it == unlimited.end()) continue;
+    AdjustmentPlant adj(solver_u, plant_u.model(), adjustment_set(plant_u.model(), set), base);
+    snapshots(rep, adj, *it, *renderer, "adjust_" + set);
+  }
+}
+
+}  // namespace rtb
