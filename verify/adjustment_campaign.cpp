@@ -167,7 +167,7 @@ std::string adjustment_markdown_table(const std::vector<AdjustmentCase>& cases) 
        "reduction | panel before [um] | panel after [um] | reduction | LSQ panel bound [um] | max V | saturated |\n"
        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : cases) {
-    s << "| " << c.set << " | " << c.controller << " | " << c.model << " | " << number_text(c.radius_on_truth, 4) << " | ";
+    s << "| " << c.set << " | " << c.controller << " | " << c.model << " | " << number_text(c.radius_on_truth, 6) << " | ";
     if (c.refused) {
       s << "refused (diverges) | | | | | | | " << number_text(c.bound.rms_panel * 1e6) << " | | |\n";
       continue;

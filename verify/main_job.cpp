@@ -1,6 +1,8 @@
 // The main job (see main_job.h): each campaign appends its section to the report.
 #include "verify/main_job.h"
 
+#include "verify/report_adjustment.h"
+
 #include <chrono>
 #include <cmath>
 #include <iomanip>
@@ -235,6 +237,7 @@ void run_main_job(const StructureSpec& spec, const std::filesystem::path& out_di
   if (!spec.plates.empty()) {
     modes_section(rep, m, plant, renderer.get());
     thermal_section(rep, m, solver, renderer.get());
+    adjustment_section(rep, spec, plant, solver, renderer.get());
   }
   if (spec.deployment) deployment_section(rep, spec, options.images);
 

@@ -34,22 +34,36 @@ void figure7(const AdjustmentCase& c, const StructureModel& model, const std::fi
   render::write_line_plot(file, plot);
 }
 
+// Node RMS of every case against the step, the first case's panel RMS, and the panel's least-squares bound.
 void rms_plot(const std::vector<AdjustmentCase>& cases, const std::filesystem::path& file, const std::string& title) {
   render::LinePlotSpec plot;
   plot.title = title;
   plot.x_label = "Adjustment step";
   plot.y_label = "RMS normal displacement [um]";
   plot.log_y = true;
+  constexpr double kFloor = 1e-2;  // [um]: 10 nm, below any shape measurement; keeps the log axis readable
+  const auto series = [&](const AdjustmentCase& c, bool panel) {
+    const Eigen::Index n = Eigen::Index(c.run.steps.size());
+    Eigen::VectorXd y(n);
+    for (Eigen::Index s = 0; s < n; ++s) {
+      const auto& st = c.run.steps[std::size_t(s)];
+      y[s] = std::max((panel ? st.rms_panel : st.rms_nodes) * 1e6, kFloor);
+    }
+    return y;
+  };
+  const AdjustmentCase* first = nullptr;
   for (const auto& c : cases) {
     if (c.refused) continue;
+    if (!first) first = &c;
     const Eigen::Index n = Eigen::Index(c.run.steps.size());
-    Eigen::VectorXd k = Eigen::VectorXd::LinSpaced(n, 0.0, double(n - 1)), nodes(n), panel(n);
-    for (Eigen::Index s = 0; s < n; ++s) {
-      nodes[s] = std::max(c.run.steps[std::size_t(s)].rms_nodes * 1e6, 1e-3);
-      panel[s] = std::max(c.run.steps[std::size_t(s)].rms_panel * 1e6, 1e-3);
-    }
-    plot.series.push_back({c.controller + "/" + c.model + " nodes", k, nodes});
-    plot.series.push_back({c.controller + "/" + c.model + " panel", k, panel});
+    plot.series.push_back({c.controller + " (" + c.model + ") nodes", Eigen::VectorXd::LinSpaced(n, 0.0, double(n - 1)),
+                           series(c, false)});
+  }
+  if (first) {
+    const Eigen::Index n = Eigen::Index(first->run.steps.size());
+    const Eigen::VectorXd k = Eigen::VectorXd::LinSpaced(n, 0.0, double(n - 1));
+    plot.series.push_back({first->controller + " (" + first->model + ") panel", k, series(*first, true)});
+    plot.series.push_back({"panel LSQ bound", k, Eigen::VectorXd::Constant(n, std::max(first->bound.rms_panel * 1e6, kFloor))});
   }
   render::write_line_plot(file, plot);
 }
@@ -68,13 +82,13 @@ void snapshots(Report& rep, AdjustmentPlant& adj, const AdjustmentCase& c, rende
   render::SnapshotOptions o;
   o.deformation_scale = render::auto_deformation_scale(scene_before);
   o.range = render::RangeMode::fixed;
-  const double m = c.run.before().panel.cwiseAbs().maxCoeff() * 1e6;
+  const double m = c.run.before().panel.cwiseAbs().maxCoeff();  // the field is in metres (shown in um)
   o.range_min = -m;
   o.range_max = m;
   o.field_label = "Normal displacement";
   o.title = c.set + ": equinox deformation before adjustment";
   renderer.render_to_png(scene_before, o, rep.dir / (stem + "_before.png"));
-  o.title = c.set + ": after " + std::to_string(c.run.adjustments()) + " " + c.controller + " adjustments";
+  o.title = c.set + ": after " + std::to_string(c.run.adjustments()) + " " + c.controller + " adjustments (unlimited stroke)";
   renderer.render_to_png(scene_after, o, rep.dir / (stem + "_after.png"));
   rep.md << "![" << c.set << " before](" << stem << "_before.png) ![" << c.set << " after](" << stem << "_after.png)\n\n";
 }
@@ -146,20 +160,20 @@ void adjustment_section(Report& rep, const StructureSpec& spec, TruthPlant& plan
   const auto& fig = unlimited.front();
   if (!fig.refused) {
     figure7(fig, plant_u.model(), rep.dir / "figure7_nodes.png",
-            "Figure 7: " + fig.set + " nodes, LQR on the measured Z (unlimited stroke)");
+            "Figure 7: " + fig.set + ", LQR, unlimited stroke");
     rep.md << "![Figure 7](figure7_nodes.png)\n\n";
   }
   if (!limited.empty() && !limited.front().refused) {
     const auto& c = *std::find_if(limited.begin(), limited.end(), [&](const auto& x) { return x.set == paper_plate; });
     figure7(c, model, rep.dir / "figure7_nodes_stacks.png",
-            "Figure 7: " + c.set + " nodes, LQR, description's stacks (-20..120 V)");
+            "Figure 7: " + c.set + ", LQR, stacks -20..120 V");
     rep.md << "![Figure 7 with the stacks' range](figure7_nodes_stacks.png)\n\n";
   }
   std::vector<AdjustmentCase> plate_cases;
   for (const auto& c : unlimited) {
     if (c.set == paper_plate) plate_cases.push_back(c);
   }
-  rms_plot(plate_cases, rep.dir / "adjustment_rms.png", "RMS against step: " + paper_plate + " (unlimited stroke)");
+  rms_plot(plate_cases, rep.dir / "adjustment_rms.png", paper_plate + ", unlimited stroke (floor 0.01 um)");
   rep.md << "![RMS against step](adjustment_rms.png)\n\n";
   for (const std::string& set : {paper_plate, std::string("all")}) {
     const auto it = std::find_if(unlimited.begin(), unlimited.end(), [&](const auto& x) {
