@@ -5,7 +5,9 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <functional>
 
+#include "bodies/plate_mesher.h"
 #include "bodies/static_solver.h"
 #include "core/error.h"
 #include "core/spec_json.h"
@@ -179,29 +181,95 @@ TEST(TruthPlant, PiezoActuatorFollowsEq15To17AndClampsVoltages) {
   ASSERT_EQ(r.clamps.size(), 1u);
   EXPECT_EQ(r.clamps[0].actuator, "LL5");
   EXPECT_DOUBLE_EQ(r.actuator_voltage[i5], 120.0);
-  // Elongation e and force tau = K_T (n d33 V - e): the stack extends by less than its free stroke, the more
-  // so the stiffer the structure behind it (notes: stroke dx K_T/(K_T + K_s)).
-  const double free_stroke = piezo.layers * piezo.d33 * 100;  // Eq. 15
-  const double e = free_stroke - r.actuator_force[i4] / piezo.stiffness;
-  EXPECT_GT(e, 0.5 * free_stroke);
-  EXPECT_LT(e, free_stroke);
   EXPECT_GT(r.actuator_force[i4], 0);
 }
 
-TEST(TruthPlant, ForcesOnActuatorsEqualBlockedForceOfEquivalentVoltage) {
-  // Eq. 16: a commanded force tau is the voltage tau / (K_T n d33); both descriptions give the same state.
+// Both stack tests compare the nonlinear truth with linear theory. The stack is stiff, so its projected
+// elongation is small against the lateral motion of its ends, and the stack's true length change carries the
+// quadratic term u_lat^2 / 2L: the relative deviation from linear theory grows in proportion to the load (measured
+// 4.03e-6, 4.04e-5, 4.04e-4, 4.04e-3 per N at 1, 10, 100, 1000 N: order 1.00). Richardson extrapolation of the
+// ratios at loads s and 2s, 2 r(s) - r(2s), removes that first-order term; what remains is the second-order term
+// (~(4e-6 s)^2, 3e-7 at s = 100 N) and the Newton residual (< 1e-9): 1e-6.
+double richardson(const std::function<double(double)>& ratio, double s) { return 2 * ratio(s) - ratio(2 * s); }
+
+TEST(TruthPlant, StackElongationIsTheSeriesSpringOfStackAndStructure) {
+  // A free stroke d0 = n d33 V (Eq. 15) in a spring K_T working against the structure of stiffness K_s (seen
+  // between the stack's two nodes along its axis) elongates by e = d0 K_T / (K_T + K_s) (Eq. 17's force
+  // tau = K_T (d0 - e)). 1 / (K_T + K_s) is measured independently: an external force pair +-P on the two nodes
+  // along the axis, with the stack in place, changes their distance by P / (K_T + K_s).
   auto model = build_structure_model(coarse_antenna());
-  LoadCase by_force, by_voltage;
-  by_force.name = "force";
-  by_voltage.name = "voltage";
-  by_force.actuator_forces["LL2"] = 1000;
-  const auto& p = model.actuators[model.actuator_index("LL2")].piezo;
-  by_voltage.actuator_voltages["LL2"] = 1000 / (p.stiffness * p.layers * p.d33);
-  const auto lf = build_load_case(model, by_force), lv = build_load_case(model, by_voltage);
+  const int i4 = model.actuator_index("LL4");
+  const auto a = model.actuators[i4];
+  const std::string truss_node = model.spec.actuators[std::size_t(i4)].truss_node;
+  const std::string plate = model.spec.plates[a.plate].name;
+  const Eigen::Vector3d axis = (model.nodes[a.plate_node].position - model.nodes[a.truss_node].position).normalized();
   TruthPlant plant(std::move(model));
   StaticSolver solver(plant);
-  const auto rf = solver.solve(lf), rv = solver.solve(lv);
-  EXPECT_LT((rf.displacement - rv.displacement).norm(), 1e-12 * rf.displacement.norm());
+  const auto& m = plant.model();
+  const auto elongation = [&](const StaticResult& r) {
+    return (r.displacement.row(a.plate_node) - r.displacement.row(a.truss_node)).dot(axis.transpose());
+  };
+  const auto ratio = [&](double volts) {  // the pair P = volts newtons
+    LoadCase by_voltage, by_pair;
+    by_voltage.name = "LL4 voltage";
+    by_voltage.actuator_voltages["LL4"] = volts;
+    by_pair.name = "pair on LL4";
+    PointForce on_plate, on_truss;
+    on_plate.point = {plate, m.nodes[a.plate_node].position.head<2>()};
+    on_plate.force = volts * axis;
+    on_truss.truss_node = truss_node;
+    on_truss.force = -volts * axis;
+    by_pair.point_forces = {on_plate, on_truss};
+    const auto rv = solver.solve(build_load_case(m, by_voltage)), rp = solver.solve(build_load_case(m, by_pair));
+    const double compliance = elongation(rp) / volts;  // 1 / (K_T + K_s)
+    const double d0 = a.piezo.layers * a.piezo.d33 * volts;
+    // Eq. 17 as the plant reports it, with the stack's true length change (not its projection).
+    const Eigen::Vector3d d = (m.nodes[a.plate_node].position + rv.displacement.row(a.plate_node).transpose()) -
+                              (m.nodes[a.truss_node].position + rv.displacement.row(a.truss_node).transpose());
+    EXPECT_NEAR(rv.actuator_force[i4], a.piezo.stiffness * (d0 - (d.norm() - a.length)), 1e-9 * std::abs(rv.actuator_force[i4]));
+    EXPECT_GT(compliance, 0);
+    return elongation(rv) / (d0 * a.piezo.stiffness * compliance);
+  };
+  const double r = richardson(ratio, 50.0);
+  RecordProperty("richardson_minus_1", std::to_string((r - 1) * 1e9) + "e-9");
+  EXPECT_NEAR(r, 1.0, 1e-6);
+}
+
+TEST(TruthPlant, StackActuationIsReciprocalToAnExternalForce) {
+  // Betti's theorem ties the stack model (Eq. 15-17) to the structure: a free stroke d0 = n d33 V in a spring K_T
+  // loads the structure that contains the spring with the pair +-tau = +-K_T d0 along the stack axis. So the
+  // normal displacement w_j at node j due to tau at stack i, times a force F along n_j, equals tau times the
+  // change of stack i's end-to-end length along its axis due to F at node j: F w_j(tau) = tau e_i(F).
+  // A stack force applied at the wrong node, along the wrong axis or without its truss reaction breaks it.
+  auto model = build_structure_model(coarse_antenna());
+  const auto stack = model.actuators[model.actuator_index("LL2")];
+  const int j = model.actuators[model.actuator_index("LL6")].plate_node;
+  const Eigen::Vector3d Xj = model.nodes[j].position;
+  const Eigen::Vector3d nj = surface_normal(model.spec.surface, Xj.x(), Xj.y());
+  const Eigen::Vector3d axis =
+      (model.nodes[stack.plate_node].position - model.nodes[stack.truss_node].position).normalized();
+  TruthPlant plant(std::move(model));
+  StaticSolver solver(plant);
+  const auto ratio = [&](double load) {  // tau = F = load
+    LoadCase by_stack, by_force;
+    by_stack.name = "LL2 blocked force";
+    by_stack.actuator_forces["LL2"] = load;
+    by_force.name = "force at LL6";
+    PointForce f;
+    f.point = {"lower_left", Xj.head<2>()};
+    f.force = load * nj;
+    by_force.point_forces = {f};
+    const auto rs = solver.solve(build_load_case(plant.model(), by_stack));
+    const auto rf = solver.solve(build_load_case(plant.model(), by_force));
+    const double force_on_stack_field = load * rs.displacement.row(j).dot(nj.transpose());
+    const double stack_on_force_field =
+        load * (rf.displacement.row(stack.plate_node) - rf.displacement.row(stack.truss_node)).dot(axis.transpose());
+    EXPECT_GT(std::abs(force_on_stack_field), 0);
+    return stack_on_force_field / force_on_stack_field;
+  };
+  const double r = richardson(ratio, 50.0);
+  RecordProperty("richardson_minus_1", std::to_string((r - 1) * 1e9) + "e-9");
+  EXPECT_NEAR(r, 1.0, 1e-6);
 }
 
 TEST(TruthPlant, SameInputGivesBitIdenticalResults) {
