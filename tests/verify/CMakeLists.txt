@@ -19,3 +19,5 @@ if(TARGET rtb)
     "\"adjustments\": 2.*\"max_voltage_v\":.*\"plate\": \"lower_left\".*\"rms_nodes_after_m\":.*\"rms_nodes_before_m\":.*\"rms_panel_after_m\":.*\"rms_panel_before_m\":.*\"steps\": \\[.*\"k\": 0.*\"rms_nodes_m\":.*\"rms_panel_m\":"
     adjust --plate lower_left --steps 2 --json)
 endif()
+# The main job's validation table: each case within the bound it reports.
+rtb_test(validation_suite_tests LABEL validation SOURCES validation_suite_test.cpp LIBS rtb_verify)

@@ -1,0 +1,26 @@
+// The validation table of the main job's report (verify/validation_suite.h) must hold what it claims: each case
+// within the bound it prints. The bounds themselves are derived where the cases are defined (1 % for the
+// 16 x 16 MITC4 plates, second-order convergence measured in tests/bodies/plant_validation_test.cpp; 5 % of the
+// core-shear term; 1e-6 for the cantilever, whose Timoshenko elements are exact for a tip load).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "verify/validation_suite.h"
+
+namespace rtb {
+namespace {
+
+TEST(ValidationSuite, EveryReportedCaseIsWithinItsBound) {
+  const auto cases = run_validation_suite();
+  ASSERT_EQ(cases.size(), 5u);
+  for (const auto& c : cases) {
+    EXPECT_TRUE(std::isfinite(c.computed) && std::isfinite(c.exact)) << c.name;
+    EXPECT_NE(c.exact, 0.0) << c.name;
+    EXPECT_TRUE(c.passed()) << c.name << ": " << c.rel_error << " against the bound " << c.tolerance;
+    EXPECT_GT(c.dof, 0) << c.name;
+  }
+}
+
+}  // namespace
+}  // namespace rtb
