@@ -72,6 +72,8 @@ int JsonObject::integer(const std::string& key, int fallback, int min_value) con
   if (!has(key)) return fallback;
   const auto& v = raw(key);
   if (!v.is_number_integer()) fail(key, "expected an integer, found " + type_name(v));
+  // An unsigned value beyond the signed range would wrap in get<long long>(): reject it by its own text.
+  if (v.is_number_unsigned() && v.get<unsigned long long>() > 1000000ULL) fail(key, "is unreasonably large (" + v.dump() + ")");
   const auto i = v.get<long long>();
   if (i < min_value) fail(key, "must be at least " + std::to_string(min_value) + ", found " + std::to_string(i));
   if (i > 1000000) fail(key, "is unreasonably large (" + std::to_string(i) + ")");

@@ -67,6 +67,11 @@ void add_static_command(CLI::App& root) {
         c["iterations"] = r.iterations;
         c["residual_rel"] = r.residual_rel;
         c["residual_floor_rel"] = r.floor_rel;
+        c["at_floor"] = r.at_floor;
+        c["clamps"] = nlohmann::json::array();
+        for (const auto& cl : r.clamps) {
+          c["clamps"].push_back({{"actuator", cl.actuator}, {"commanded_v", cl.commanded}, {"applied_v", cl.applied}});
+        }
         c["probes"] = nlohmann::json::array();
         for (const auto& p : m.probes) {
           const Eigen::Vector3d u = r.displacement.row(p.node).transpose();

@@ -67,6 +67,14 @@ TEST(SpecJson, WrongTypeAndRangeAreNamed) {
   d = default_doc();
   d["piezo_stacks"]["pzt_stack"]["layers"] = "many";
   expect_error(d, {"piezo_stacks.pzt_stack.layers", "integer"});
+  // Integers beyond the int range, signed or unsigned beyond the signed 64-bit range, are refused by value
+  // rather than wrapped.
+  d = default_doc();
+  d["piezo_stacks"]["pzt_stack"]["layers"] = 4294967897LL;
+  expect_error(d, {"piezo_stacks.pzt_stack.layers", "unreasonably large"});
+  d = default_doc();
+  d["piezo_stacks"]["pzt_stack"]["layers"] = 18446744073709551000ULL;
+  expect_error(d, {"piezo_stacks.pzt_stack.layers", "unreasonably large (18446744073709551000)"});
 }
 
 TEST(SpecJson, MalformedJsonAndMissingFile) {
