@@ -57,6 +57,19 @@ int StructureModel::plate_node_near(const PlatePoint& p, double* distance) const
   return plate_nodes[k][best];
 }
 
+namespace {
+
+// plate_node_near with the referencing item's key path in front of the message ("actuators.LL1: point ...").
+int node_near(const StructureModel& m, const PlatePoint& p, const std::string& who, double* distance = nullptr) {
+  try {
+    return m.plate_node_near(p, distance);
+  } catch (const ConfigError& e) {
+    throw ConfigError(who + ": " + e.what());
+  }
+}
+
+}  // namespace
+
 int StructureModel::free_node_count() const {
   int n = 0;
   for (const auto& node : nodes) n += node.fix.all() ? 0 : 1;
@@ -167,7 +180,7 @@ StructureModel build_structure_model(const StructureSpec& spec) {
                           std::to_string(s.radius) + " m; enlarge radius_m or refine the mesh");
       }
     } else {
-      m.nodes[m.plate_node_near(s.point)].fix |= s.fix;
+      m.nodes[node_near(m, s.point, "supports." + s.name)].fix |= s.fix;
     }
   }
 
@@ -185,7 +198,10 @@ StructureModel build_structure_model(const StructureSpec& spec) {
     const Eigen::Vector3d a = m.nodes[n0].position, b = m.nodes[n1].position;
     const Eigen::Vector3d axis = (b - a).normalized();
     Eigen::Vector3d up = up_hint;
-    if (axis.cross(up).norm() < 1e-3) up = Eigen::Vector3d::UnitX();
+    // A member along the default up (+z): its section's y axis goes along x, or y for a member along x.
+    if (axis.cross(up.normalized()).norm() < 1e-3) {
+      up = std::abs(axis.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+    }
     const auto& sec = m.beam_sections[section];
     int prev = n0;
     for (int e = 0; e < elements; ++e) {
@@ -254,8 +270,8 @@ StructureModel build_structure_model(const StructureSpec& spec) {
   for (const auto& a : spec.actuators) {
     ModelActuator act;
     act.name = a.name;
+    act.plate_node = node_near(m, a.point, "actuators." + a.name, &act.snap_distance);
     act.plate = m.plate_index(a.point.plate);
-    act.plate_node = m.plate_node_near(a.point, &act.snap_distance);
     act.truss_node = m.truss_node_index(a.truss_node);
     act.length = (m.nodes[act.plate_node].position - m.nodes[act.truss_node].position).norm();
     if (act.length <= 0) throw ConfigError("actuators." + a.name + ": its truss node lies on the reflector node");
@@ -266,7 +282,7 @@ StructureModel build_structure_model(const StructureSpec& spec) {
   for (const auto& p : spec.probes) {
     ModelProbe pr;
     pr.name = p.name;
-    if (p.point) pr.node = m.plate_node_near(*p.point, &pr.snap_distance);
+    if (p.point) pr.node = node_near(m, *p.point, "probes." + p.name, &pr.snap_distance);
     else if (!p.truss_node.empty()) pr.node = m.truss_node_index(p.truss_node);
     else {
       for (std::size_t i = 0; i < spec.beams.size(); ++i) {
@@ -313,7 +329,7 @@ ModelLoadCase build_load_case(const StructureModel& m, const LoadCase& lc) {
         if (m.spec.beams[i].name == f.beam) l.node = m.beam_end_nodes[i][1];
       }
     } else {
-      l.node = m.plate_node_near(f.point);
+      l.node = node_near(m, f.point, "load_cases." + lc.name + ".point_forces");
     }
     l.force = f.force;
     l.moment = f.moment;

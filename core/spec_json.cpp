@@ -331,8 +331,9 @@ StructureSpec parse_structure_spec(const std::string& json_text, const std::stri
       if ((b.end - b.start).norm() <= 0) o.fail("end_m", "a beam needs a positive length");
       b.up = o.optional_vec3("up").value_or(Eigen::Vector3d::UnitZ());
       const Eigen::Vector3d axis = (b.end - b.start).normalized();
-      if (b.up.norm() == 0 || axis.cross(b.up.normalized()).norm() < 1e-6) {
-        o.fail("up", "must not be parallel to the beam axis");
+      // The same 1e-3 (sine of the angle) below which the model replaces a truss member's default up vector.
+      if (b.up.norm() == 0 || axis.cross(b.up.normalized()).norm() < 1e-3) {
+        o.fail("up", "must not be parallel to the beam axis (angle at least 1 mrad)");
       }
       b.material = o.string("material");
       if (!s.beam_materials.count(b.material)) o.fail("material", "no beam material named '" + b.material + "'");

@@ -293,3 +293,21 @@ TEST(TruthPlant, DefaultAntennaHasAtLeast5000DegreesOfFreedom) {
 
 }  // namespace
 }  // namespace rtb
+
+namespace rtb {
+namespace {
+
+TEST(StructureModel, PointOffItsPlateNamesTheReferencingItem) {
+  auto spec = coarse_antenna();
+  spec.actuators[0].point.at = Eigen::Vector2d(40.0, 40.0);  // far off the retainer
+  try {
+    build_structure_model(spec);
+    FAIL() << "an actuator off its plate must be refused";
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("actuators." + spec.actuators[0].name + ": point (40"), std::string::npos) << msg;
+  }
+}
+
+}  // namespace
+}  // namespace rtb
