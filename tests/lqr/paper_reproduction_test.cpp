@@ -103,6 +103,10 @@ TEST(LqrPaperReproduction, LqrOnTable1AgreesWithSb02odAndIsReportedAgainstTable3
             << "largest entry difference: " << (d.K - p.K_table3).cwiseAbs().maxCoeff() << "\n";
   RecordProperty("table3_relative_difference", std::to_string(diff));
   RecordProperty("table1_rounding_bound", std::to_string(rounding_bound));
+  // The finding of docs/lqr.md: the difference from Table 3 (7.6 %) exceeds what rounding Table 1 to its printed
+  // digits can explain to first order (1.8 %; second order is ~(5e-5 / 0.05)^2 = 1e-6 relative, negligible), so the
+  // published Table 3 is not the exact dlqr of the published Table 1 and its Q, R.
+  EXPECT_GT(diff, rounding_bound);
 
   // What can be asserted about Table 3: it is a stabilising gain for Table 1's model, and (LQR
   // optimality) its cost matrix exceeds S: P(K_table3) - S >= 0.
