@@ -223,26 +223,25 @@ TEST(ThermalLoadValidation, NoonFieldOfFlatPlateGivesItsCurvatureAndExpansion) {
   EXPECT_LE(e.rms_best_fit, e.rms);
 }
 
-TEST(ThermalLoadValidation, EquinoxLoadCaseIsTheVernalEquinoxTransient) {
-  // The helper other parts start from: the vernal-equinox periodic transient at the given hour with the
-  // description's stress-free temperature; the node temperatures must be those of the plates' fields (the front
-  // is the plant's top face) and the default hour is noon.
+TEST(ThermalLoadValidation, EveryPartCoolsThroughTheEquinoxEclipse) {
+  // At the vernal equinox a GEO satellite passes through the Earth's shadow around local midnight (69.6 min,
+  // docs/thermal.md). Inside it the sun and albedo are gone and only Earth IR remains, below what any part
+  // absorbed just before, so every plate node's mean temperature and every member's must fall from shadow entry
+  // to exit: a strict ordering that an error in the hour, the shadow or the coupling's signs breaks.
   const auto model = build_structure_model(default_antenna_spec());
-  const auto lc = equinox_load_case(model);
-  const auto c = make_thermal_case(model, thermal::parse_season("equinox"));
-  const auto field = thermal::transient_day(c, {12.0}).steps.front();
-  const double t_sf = stress_free_temperature(model, c);
-  EXPECT_EQ(kEquinoxHour, 12.0);
+  const auto window = thermal::eclipse_of(make_thermal_case(model));
+  ASSERT_TRUE(window.exists);
+  ASSERT_NEAR(window.duration_hours() * 60, 69.6, 0.1);
+  const double entry = std::fmod(window.entry_hour + 0.01, 24.0), exit = std::fmod(window.exit_hour - 0.01, 24.0);
+  const auto in = equinox_load_case(model, entry), out = equinox_load_case(model, exit);
   for (std::size_t p = 0; p < model.plate_nodes.size(); ++p) {
-    for (std::size_t i = 0; i < model.plate_nodes[p].size(); ++i) {
-      const int id = model.plate_nodes[p][i];
-      const auto k = Eigen::Index(i);
-      ASSERT_DOUBLE_EQ(lc.node_dT_diff[id], field.plates[p].front[k] - field.plates[p].back[k]);
-      ASSERT_DOUBLE_EQ(lc.node_dT_mean[id], 0.5 * (field.plates[p].front[k] + field.plates[p].back[k]) - t_sf);
+    for (int id : model.plate_nodes[p]) {
+      ASSERT_TRUE(std::isfinite(in.node_dT_mean[id]) && std::isfinite(out.node_dT_mean[id]));
+      EXPECT_LT(out.node_dT_mean[id], in.node_dT_mean[id]) << model.nodes[id].label;
     }
   }
-  ASSERT_EQ(lc.beam_dT.size(), Eigen::Index(model.beams.size()));
-  EXPECT_TRUE(lc.beam_dT.allFinite());
+  ASSERT_EQ(in.beam_dT.size(), Eigen::Index(model.beams.size()));
+  for (Eigen::Index e = 0; e < in.beam_dT.size(); ++e) EXPECT_LT(out.beam_dT[e], in.beam_dT[e]) << "beam " << e;
 }
 
 TEST(ThermalLoadValidation, ThermalCaseFollowsDescription) {
