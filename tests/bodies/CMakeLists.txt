@@ -1,6 +1,7 @@
 # Element tests (pure Eigen): element-level checks and small patch meshes through a test-only assembler.
 rtb_test(elements_tests LABEL unit
-  SOURCES shell_mitc4_test.cpp shell_patch_test.cpp beam_timoshenko_test.cpp shell_test_assembler.cpp
+  SOURCES shell_mitc4_test.cpp shell_patch_test.cpp beam_timoshenko_test.cpp shell_section_test.cpp
+          shell_test_assembler.cpp
   LIBS rtb_elements)
 # Plate refinement studies against Timoshenko and the Navier series with core shear (seconds in Release).
 rtb_test(elements_validation LABEL validation
