@@ -19,6 +19,7 @@ add_library(rtb_bodies
   structure_model.cpp
   truth_plant.cpp
   static_solver.cpp
+  linear_response.cpp
   modal_analysis.cpp
   mode_classifier.cpp
   rigid_plate_mass.cpp

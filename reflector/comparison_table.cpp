@@ -62,12 +62,20 @@ std::string markdown_metrics_table(const std::vector<LabelledMetrics>& rows) {
   return s;
 }
 
-std::string markdown_convergence_table(const std::vector<ConvergencePoint>& paper,
-                                       const std::vector<ConvergencePoint>& modal) {
-  std::string s = "| Modes used | Paper: mode added | Paper: rel. error of Z | Modal: mode added | Modal: rel. error of Z |\n"
-                  "|---|---|---|---|---|\n";
-  for (size_t n = 0; n < std::max(paper.size(), modal.size()); ++n)
-    s += "| " + std::to_string(n + 1) + cell_point(paper, n) + cell_point(modal, n) + " |\n";
+std::string markdown_convergence_table(const std::vector<LabelledConvergence>& series) {
+  std::string s = "| Modes used", rule = "|---";
+  size_t rows = 0;
+  for (const auto& c : series) {
+    s += " | " + c.label + ": mode added | " + c.label + ": rel. error of Z";
+    rule += "|---|---";
+    rows = std::max(rows, c.points.size());
+  }
+  s += " |\n" + rule + "|\n";
+  for (size_t n = 0; n < rows; ++n) {
+    s += "| " + std::to_string(n + 1);
+    for (const auto& c : series) s += cell_point(c.points, n);
+    s += " |\n";
+  }
   return s;
 }
 

@@ -28,8 +28,7 @@ struct LabelledMetrics {
 };
 std::string markdown_metrics_table(const std::vector<LabelledMetrics>& rows);
 
-// Rows n = 1..max; a column is blank where that model has fewer modes.
-std::string markdown_convergence_table(const std::vector<ConvergencePoint>& paper,
-                                       const std::vector<ConvergencePoint>& modal);
+// Rows n = 1..max, two columns per series (mode added, relative error); blank where a series has fewer modes.
+std::string markdown_convergence_table(const std::vector<LabelledConvergence>& series);
 
 }  // namespace rtb::reflector

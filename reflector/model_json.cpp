@@ -74,8 +74,10 @@ nlohmann::json comparison_json(const std::string& plate, const std::vector<Force
   return {{"plate", plate}, {"methods", methods}, {"cases", out}};
 }
 
-nlohmann::json convergence_json(const std::vector<ConvergencePoint>& paper, const std::vector<ConvergencePoint>& modal) {
-  return {{"paper", points_json(paper)}, {"modal", points_json(modal)}};
+nlohmann::json convergence_json(const std::vector<LabelledConvergence>& series) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& s : series) j[s.label] = points_json(s.points);
+  return j;
 }
 
 }  // namespace rtb::reflector

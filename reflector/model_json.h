@@ -4,7 +4,7 @@
 //   comparison:  {"plate", "methods": {label: {"rel_error_fro", "max_node_rel_error", "correlation"}},
 //                 "cases": [{"name", "description", "forces_N": [..], "truth_m": [..],
 //                            "models": {label: {"displacements_m": [..], "node_rel_errors": [..]}}}]}
-//   convergence: {"paper": [{"modes_used", "last_mode", "rel_error"}], "modal": [...]}
+//   convergence: {label: [{"modes_used", "last_mode", "rel_error"}], ...} (e.g. "paper", "modal")
 #pragma once
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
@@ -26,6 +26,6 @@ nlohmann::json model_json(const ModalFlexibilityModel& model);  // method "modal
 nlohmann::json comparison_json(const std::string& plate, const std::vector<ForcedCase>& cases,
                                const std::vector<LabelledDisplacements>& models, const LabelledDisplacements& truth);
 
-nlohmann::json convergence_json(const std::vector<ConvergencePoint>& paper, const std::vector<ConvergencePoint>& modal);
+nlohmann::json convergence_json(const std::vector<LabelledConvergence>& series);
 
 }  // namespace rtb::reflector

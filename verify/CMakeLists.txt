@@ -14,6 +14,7 @@ add_library(rtb_verify
   plant_scene.cpp
   validation_suite.cpp
   plate_models.cpp
+  plate_comparison.cpp
 )
 target_include_directories(rtb_verify PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rtb_verify PUBLIC rtb_thermal_load rtb_bodies rtb_reflector rtb_lqr rtb_render rtb_core)

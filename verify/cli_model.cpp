@@ -7,14 +7,11 @@
 
 #include "core/error.h"
 #include "core/spec_json.h"
-#include "reflector/comparison_metrics.h"
-#include "reflector/comparison_table.h"
-#include "reflector/forced_cases.h"
 #include "reflector/mode_selection.h"
-#include "reflector/model_convergence.h"
 #include "reflector/model_json.h"
 #include "reflector/transfer_matrix.h"
 #include "verify/cli_commands.h"
+#include "verify/plate_comparison.h"
 #include "verify/plate_models.h"
 
 namespace rtb::cli {
@@ -29,7 +26,7 @@ struct ModelOptions {
 
 void add_common(CLI::App* cmd, ModelOptions& o) {
   cmd->add_option("--config", o.config, "Structure description (JSON); default: the embedded 5 m antenna");
-  cmd->add_option("--plate", o.plate, "Plate to model")->required();
+  cmd->add_option("--plate", o.plate, "Plate to model (compare: or all)")->required();
   cmd->add_option("--count", o.count, "Lowest modes of the whole structure to export (default 40)")
       ->check(CLI::Range(1, 400));
   cmd->add_option("--modes", o.modes, "Modes for the paper's method, e.g. 1,2,5,6,8,9,10,12 (default: by class)");
@@ -43,14 +40,26 @@ struct Built {
   PlateModels pm;
 };
 
-Built build(const ModelOptions& o) {
+std::optional<std::vector<int>> paper_modes(const ModelOptions& o) {
+  if (o.modes.empty()) return std::nullopt;
+  return reflector::parse_mode_list(o.modes);
+}
+
+// The plant and its solver; `plate` must name a plate of the description unless `any_plate`.
+Built build_plant(const ModelOptions& o, bool any_plate) {
   Built b;
   b.spec = load_spec_or_default(o.config);
-  if (!b.spec.find_plate(o.plate)) throw ConfigError("--plate " + o.plate + ": the description has no such plate");
+  if (!any_plate && !b.spec.find_plate(o.plate)) {
+    throw ConfigError("--plate " + o.plate + ": the description has no such plate");
+  }
   b.plant = std::make_unique<TruthPlant>(build_structure_model(b.spec));
   b.solver = std::make_unique<StaticSolver>(*b.plant);
-  std::optional<std::vector<int>> modes;
-  if (!o.modes.empty()) modes = reflector::parse_mode_list(o.modes);
+  return b;
+}
+
+Built build(const ModelOptions& o) {
+  Built b = build_plant(o, false);
+  const auto modes = paper_modes(o);
   std::cerr << "rtb: modes, approximate models and measured influence matrix of " << o.plate << "\n";
   b.pm = build_plate_models(*b.plant, *b.solver, o.plate, o.count, modes);
   return b;
@@ -63,24 +72,40 @@ void print_matrix(const Eigen::MatrixXd& Z, double scale) {
   }
 }
 
+const Eigen::MatrixXd& method_matrix(const PlateModels& pm, const std::string& method) {
+  if (method == "paper") return pm.paper.Z;
+  if (method == "modal") return pm.modal.Z;
+  if (method == "modal_pair") return pm.modal_pair;
+  if (method == "modal_residual") return pm.modal_residual;
+  if (method == "modal_stroke") return pm.modal_stroke;
+  if (method == "modal_residual_nodal") return pm.modal_residual_nodal;
+  if (method == "measured_nodal") return pm.measured_nodal;
+  return pm.measured;
+}
+
 }  // namespace
 
 void add_model_commands(CLI::App& root) {
-  auto* model = root.add_subcommand("model", "The paper's approximate model of a plate (or the modal or measured one)");
+  auto* model = root.add_subcommand("model", "The paper's approximate model of a plate (or a modal or measured one)");
   auto mo = std::make_shared<ModelOptions>();
   add_common(model, *mo);
-  model->add_option("--method", mo->method, "paper | modal | modal_pair | measured")
-      ->check(CLI::IsMember({"paper", "modal", "modal_pair", "measured"}));
+  const std::vector<std::string> methods = {"paper",        "modal",          "modal_pair",          "modal_residual",
+                                            "modal_stroke", "measured",       "modal_residual_nodal", "measured_nodal"};
+  model->add_option("--method", mo->method,
+                    "paper | modal | modal_pair | modal_residual | modal_stroke | measured (stack loads) | "
+                    "modal_residual_nodal | measured_nodal (nodal loads); see docs/approximate-model.md")
+      ->check(CLI::IsMember(methods));
   model->callback([mo] {
+    if (mo->plate == "all") throw ConfigError("--plate all: `rtb model` builds one plate; name one (or use `rtb compare --plate all`)");
     const auto b = build(*mo);
     nlohmann::json j;
+    const auto& Z = method_matrix(b.pm, mo->method);
     if (mo->method == "paper") j = reflector::model_json(b.pm.paper);
     else if (mo->method == "modal") j = reflector::model_json(b.pm.modal);
-    else if (mo->method == "modal_pair") {
-      j = reflector::model_json(mo->plate, "modal_pair", b.pm.modal.mode_numbers, {}, b.pm.modal_pair,
-                                reflector::condition_number(b.pm.modal_pair));
-    } else {
-      j = reflector::model_json(mo->plate, "measured", {}, {}, b.pm.measured, reflector::condition_number(b.pm.measured));
+    else {
+      const bool modal = mo->method.rfind("modal", 0) == 0;
+      j = reflector::model_json(mo->plate, mo->method, modal ? b.pm.pair_factors.mode_numbers : std::vector<int>{}, {}, Z,
+                                reflector::condition_number(Z));
     }
     if (mo->json) {
       std::cout << j.dump(1) << "\n";
@@ -90,10 +115,6 @@ void add_model_commands(CLI::App& root) {
     for (int m : j["modes_used"]) std::cout << " " << m;
     std::cout << "\nfit RMS (relative):";
     for (double e : j["fit_rms_rel"]) std::cout << " " << std::setprecision(3) << e;
-    const auto& Z = mo->method == "paper"        ? b.pm.paper.Z
-                    : mo->method == "modal"      ? b.pm.modal.Z
-                    : mo->method == "modal_pair" ? b.pm.modal_pair
-                                                 : b.pm.measured;
     std::cout << "\nZ [um/N] (rows: output nodes, columns: actuators)\n";
     print_matrix(Z, 1e6);
     std::cout << "condition number " << j["condition_number"] << "\n";
@@ -103,35 +124,19 @@ void add_model_commands(CLI::App& root) {
   auto co = std::make_shared<ModelOptions>();
   add_common(compare, *co);
   compare->callback([co] {
-    auto b = build(*co);
-    const int S = int(b.pm.actuators.size());
-    const auto cases = reflector::default_forced_cases(S);
-    std::cerr << "rtb compare: " << cases.size() << " forced cases on the truth plant\n";
-    const reflector::LabelledDisplacements truth{
-        "truth", truth_response(*b.solver, b.plant->model(), b.pm.actuators, reflector::forces_matrix(cases, S))};
-    const std::vector<reflector::LabelledDisplacements> models = {
-        {"paper", reflector::model_displacements(b.pm.paper.Z, cases)},
-        {"modal", reflector::model_displacements(b.pm.modal.Z, cases)},
-        {"modal_pair", reflector::model_displacements(b.pm.modal_pair, cases)},
-        {"measured", reflector::model_displacements(b.pm.measured, cases)}};
-    auto j = reflector::comparison_json(co->plate, cases, models, truth);
-    const auto conv_paper = reflector::paper_convergence(b.pm.paper, b.pm.measured);
-    const auto conv_modal = reflector::modal_convergence(b.pm.modal, b.pm.measured);
-    j["convergence"] = reflector::convergence_json(conv_paper, conv_modal);
-    j["modal_pair_rel_error_of_Z"] = reflector::relative_frobenius_error(b.pm.modal_pair, b.pm.measured);
-    if (co->json) {
-      std::cout << j.dump(1) << "\n";
+    if (co->plate == "all") {
+      auto b = build_plant(*co, true);
+      std::cerr << "rtb compare: every plate with actuators\n";
+      const auto all = compare_all_plates(*b.plant, *b.solver, co->count, paper_modes(*co));
+      if (co->json) std::cout << all_plates_json(all).dump(1) << "\n";
+      else std::cout << "# Approximate models against the truth plant, every plate\n\n" << all_plates_markdown_table(all);
       return;
     }
-    std::vector<reflector::LabelledMetrics> rows;
-    for (const auto& m : models) rows.push_back({m.label, reflector::compare_displacements(m.Y, truth.Y)});
-    std::cout << "# Plate " << co->plate << ": approximate models against the truth plant\n\n"
-              << reflector::markdown_metrics_table(rows) << "\n"
-              << reflector::markdown_case_table(cases, 0, models, truth) << "\n"
-              << "Z of modal_pair against measured: relative Frobenius error "
-              << reflector::relative_frobenius_error(b.pm.modal_pair, b.pm.measured) << "\n\n"
-              << "## Z error against the number of modes (relative Frobenius, reference: measured)\n\n"
-              << reflector::markdown_convergence_table(conv_paper, conv_modal);
+    auto b = build(*co);
+    std::cerr << "rtb compare: forced cases on the truth plant (stack and nodal loads)\n";
+    const auto c = compare_plate(b.pm, *b.solver, b.plant->model());
+    if (co->json) std::cout << plate_comparison_json(c).dump(1) << "\n";
+    else std::cout << plate_comparison_markdown(c);
   });
 }
 

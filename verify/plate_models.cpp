@@ -1,6 +1,9 @@
 // The paper's procedure on one plate (see plate_models.h).
 #include "verify/plate_models.h"
 
+#include <Eigen/LU>
+
+#include "bodies/linear_response.h"
 #include "bodies/modal_analysis.h"
 #include "bodies/mode_classifier.h"
 #include "bodies/plate_mesher.h"
@@ -8,32 +11,70 @@
 
 namespace rtb {
 
+namespace {
+
+Eigen::Vector3d node_normal(const StructureModel& model, int node) {
+  const Eigen::Vector3d& X = model.nodes[node].position;
+  return surface_normal(model.spec.surface, X.x(), X.y()).transpose();
+}
+
+}  // namespace
+
+Eigen::MatrixXd ModalFactors::leading(int n) const {
+  if (n < 0 || n > omega2.size()) throw ConfigError("modal factors: " + std::to_string(n) + " modes asked, " +
+                                                    std::to_string(omega2.size()) + " available");
+  return out.leftCols(n) * omega2.head(n).cwiseInverse().asDiagonal() * in.leftCols(n).transpose();
+}
+
 Eigen::VectorXd actuator_node_normal_displacement(const StructureModel& model, const std::vector<int>& actuators,
-                                                  const StaticResult& r) {
+                                                  const Eigen::MatrixX3d& displacement) {
   Eigen::VectorXd y(actuators.size());
   for (std::size_t i = 0; i < actuators.size(); ++i) {
     const int n = model.actuators[actuators[i]].plate_node;
-    const Eigen::Vector3d& X = model.nodes[n].position;
-    y[Eigen::Index(i)] = r.displacement.row(n).dot(surface_normal(model.spec.surface, X.x(), X.y()).transpose());
+    y[Eigen::Index(i)] = displacement.row(n).dot(node_normal(model, n));
   }
   return y;
 }
 
+ModelLoadCase actuator_load_case(const StructureModel& model, const std::vector<int>& actuators,
+                                 const Eigen::VectorXd& tau, ActuatorLoad definition, const std::string& name) {
+  if (tau.size() != Eigen::Index(actuators.size())) {
+    throw ConfigError("load case '" + name + "': " + std::to_string(tau.size()) + " actuator actions for " +
+                      std::to_string(actuators.size()) + " actuators");
+  }
+  LoadCase lc;
+  lc.name = name;
+  for (std::size_t i = 0; i < actuators.size(); ++i) {
+    const double f = tau[Eigen::Index(i)];
+    if (f == 0) continue;
+    if (definition == ActuatorLoad::Stack) lc.actuator_forces[model.actuators[actuators[i]].name] = f;
+  }
+  auto mlc = build_load_case(model, lc);
+  if (definition == ActuatorLoad::Nodal) {
+    for (std::size_t i = 0; i < actuators.size(); ++i) {
+      const double f = tau[Eigen::Index(i)];
+      if (f == 0) continue;
+      NodalLoad l;
+      l.node = model.actuators[actuators[i]].plate_node;
+      l.force = f * node_normal(model, l.node);
+      mlc.loads.push_back(l);
+    }
+  }
+  return mlc;
+}
+
 Eigen::MatrixXd truth_response(StaticSolver& solver, const StructureModel& model, const std::vector<int>& actuators,
-                               const Eigen::MatrixXd& forces) {
+                               const Eigen::MatrixXd& forces, ActuatorLoad definition, double scale) {
+  if (!(scale > 0)) throw ConfigError("truth_response: the load scale must be positive");
   Eigen::MatrixXd Y(actuators.size(), forces.cols());
   for (Eigen::Index c = 0; c < forces.cols(); ++c) {
-    LoadCase lc;
-    lc.name = "forced case " + std::to_string(c + 1);
-    for (std::size_t i = 0; i < actuators.size(); ++i) {
-      if (forces(Eigen::Index(i), c) != 0) lc.actuator_forces[model.actuators[actuators[i]].name] = forces(Eigen::Index(i), c);
-    }
-    const auto r = solver.solve(build_load_case(model, lc));
+    const auto r = solver.solve(
+        actuator_load_case(model, actuators, scale * forces.col(c), definition, "forced case " + std::to_string(c + 1)));
     if (!r.clamps.empty()) {
       throw ModelError("forced case " + std::to_string(c + 1) + ": actuator " + r.clamps[0].actuator +
                        " would need " + std::to_string(r.clamps[0].commanded) + " V, beyond its limits");
     }
-    Y.col(c) = actuator_node_normal_displacement(model, actuators, r);
+    Y.col(c) = actuator_node_normal_displacement(model, actuators, r.displacement) / scale;
   }
   return Y;
 }
@@ -48,9 +89,10 @@ PlateModels build_plate_models(TruthPlant& plant, StaticSolver& solver, const st
     if (model.actuators[a].plate == pm.plate_index) pm.actuators.push_back(int(a));
   }
   if (pm.actuators.empty()) throw ConfigError("plate '" + plate + "' has no actuators: nothing to model");
-  pm.points.resize(Eigen::Index(pm.actuators.size()), 2);
-  for (std::size_t i = 0; i < pm.actuators.size(); ++i) {
-    pm.points.row(Eigen::Index(i)) = model.nodes[model.actuators[pm.actuators[i]].plate_node].position.head<2>().transpose();
+  const Eigen::Index S = Eigen::Index(pm.actuators.size());
+  pm.points.resize(S, 2);
+  for (Eigen::Index i = 0; i < S; ++i) {
+    pm.points.row(i) = model.nodes[model.actuators[pm.actuators[std::size_t(i)]].plate_node].position.head<2>().transpose();
   }
 
   ModalOptions mo;
@@ -65,26 +107,73 @@ PlateModels build_plate_models(TruthPlant& plant, StaticSolver& solver, const st
   pm.paper = reflector::build_paper_model(pm.modes, model.plate_meshes[pm.plate_index], bending, pm.points, pm.points, po);
   pm.modal = reflector::build_modal_model(pm.modes, model.plate_meshes[pm.plate_index], pm.points, pm.points);
 
-  const Eigen::Index S = Eigen::Index(pm.actuators.size());
-  pm.modal_pair = Eigen::MatrixXd::Zero(S, S);
-  for (std::size_t m = 0; m < modes.translations.size(); ++m) {
-    if (!(modes.eigenvalues[Eigen::Index(m)] > modes.rigid_threshold)) continue;
-    const auto& t = modes.translations[m];
-    Eigen::VectorXd out(S), in(S);
-    for (Eigen::Index i = 0; i < S; ++i) {
-      const auto& a = model.actuators[pm.actuators[std::size_t(i)]];
-      const Eigen::Vector3d& Xp = model.nodes[a.plate_node].position;
-      const Eigen::Vector3d axis = (Xp - model.nodes[a.truss_node].position).normalized();
-      out[i] = t.row(a.plate_node).dot(surface_normal(model.spec.surface, Xp.x(), Xp.y()).transpose());
-      in[i] = (t.row(a.plate_node) - t.row(a.truss_node)).dot(axis.transpose());
+  // Unit loads of each actuator in both definitions, as generalized forces b at the reference configuration.
+  Eigen::MatrixXd b_stack(plant.dof(), S), b_nodal(plant.dof(), S);
+  for (Eigen::Index j = 0; j < S; ++j) {
+    const Eigen::VectorXd e = Eigen::VectorXd::Unit(S, j);
+    b_stack.col(j) = reference_generalized_force(
+        plant, actuator_load_case(model, pm.actuators, e, ActuatorLoad::Stack, "unit stack pair"));
+    b_nodal.col(j) = reference_generalized_force(
+        plant, actuator_load_case(model, pm.actuators, e, ActuatorLoad::Nodal, "unit nodal force"));
+  }
+  plant.reset_configuration();
+
+  // Modal factors over the non-rigid modes: out = phi at the output node along the normal, in = phi^T b.
+  std::vector<Eigen::Index> kept;
+  for (Eigen::Index m = 0; m < modes.eigenvalues.size(); ++m)
+    if (modes.eigenvalues[m] > modes.rigid_threshold) kept.push_back(m);
+  const Eigen::Index K = Eigen::Index(kept.size());
+  auto factors = [&](const Eigen::MatrixXd& b) {
+    ModalFactors f;
+    f.out.resize(S, K);
+    f.in.resize(S, K);
+    f.omega2.resize(K);
+    for (Eigen::Index k = 0; k < K; ++k) {
+      const Eigen::Index m = kept[std::size_t(k)];
+      f.mode_numbers.push_back(int(m) + 1);
+      f.omega2[k] = modes.eigenvalues[m];
+      f.out.col(k) = actuator_node_normal_displacement(model, pm.actuators, modes.translations[std::size_t(m)]);
+      f.in.col(k) = b.transpose() * modes.speeds.col(m);
     }
-    pm.modal_pair += out * in.transpose() / modes.eigenvalues[Eigen::Index(m)];
+    return f;
+  };
+  pm.pair_factors = factors(b_stack);
+  pm.nodal_factors = factors(b_nodal);
+  pm.modal_pair = pm.pair_factors.leading(int(K));
+  pm.nodal_modal = pm.nodal_factors.leading(int(K));
+
+  // Linear static responses K^-1 b and the residuals of the truncated modes.
+  Eigen::MatrixXd static_stack(S, S), static_nodal(S, S);
+  for (Eigen::Index j = 0; j < S; ++j) {
+    static_stack.col(j) = actuator_node_normal_displacement(
+        model, pm.actuators, plant.node_translations_of(solver.solve_linear(b_stack.col(j))));
+    static_nodal.col(j) = actuator_node_normal_displacement(
+        model, pm.actuators, plant.node_translations_of(solver.solve_linear(b_nodal.col(j))));
+  }
+  pm.pair_residual = reflector::static_residual(static_stack, pm.modal_pair);
+  pm.modal_residual = pm.modal_pair + pm.pair_residual;
+  pm.nodal_residual = reflector::static_residual(static_nodal, pm.nodal_modal);
+  pm.modal_residual_nodal = pm.nodal_modal + pm.nodal_residual;
+
+  // Stroke-scaled pair model: the model's stack elongations A tau matched to the free strokes tau / K_T.
+  {
+    Eigen::MatrixXd across = Eigen::MatrixXd::Zero(S, S);
+    Eigen::VectorXd compliance(S);
+    for (Eigen::Index k = 0; k < K; ++k)
+      across += pm.pair_factors.in.col(k) * pm.pair_factors.in.col(k).transpose() / pm.pair_factors.omega2[k];
+    for (Eigen::Index j = 0; j < S; ++j) compliance[j] = 1.0 / model.actuators[pm.actuators[std::size_t(j)]].piezo.stiffness;
+    const Eigen::FullPivLU<Eigen::MatrixXd> lu(across);
+    if (!lu.isInvertible()) {
+      throw ModelError("plate '" + plate + "': the exported modes do not move every stack of the plate; export more modes (--count)");
+    }
+    pm.modal_stroke = pm.modal_pair * lu.solve(Eigen::MatrixXd(compliance.asDiagonal()));
   }
 
-  // Measured influence matrix: 100 N per actuator (about 0.1 mm, linear to ~1e-5), divided by the force.
+  // Measured influence matrices: 100 N per actuator (about 0.1 mm, linear to ~1e-5), divided by the force.
   const double f = 100.0;
-  pm.measured = truth_response(solver, model, pm.actuators,
-                               f * Eigen::MatrixXd::Identity(Eigen::Index(pm.actuators.size()), Eigen::Index(pm.actuators.size()))) / f;
+  const Eigen::MatrixXd unit = f * Eigen::MatrixXd::Identity(S, S);
+  pm.measured = truth_response(solver, model, pm.actuators, unit, ActuatorLoad::Stack) / f;
+  pm.measured_nodal = truth_response(solver, model, pm.actuators, unit, ActuatorLoad::Nodal) / f;
   return pm;
 }
 

@@ -79,7 +79,8 @@ TEST(ReflectorComparisonTable, CaseTableListsEveryNodeInMillimetres) {
   const std::string s = markdown_metrics_table({{"paper", compare_displacements(paper, truth)}});
   EXPECT_NE(s.find("| paper | 1.0000 | 1.0000 |"), std::string::npos) << s;
   EXPECT_THROW(markdown_case_table(cases, 9, {{"paper", paper}}, {"truth", truth}), ConfigError);
-  const std::string conv = markdown_convergence_table({{1, 1, 0.5}, {2, 2, 0.1}}, {{1, 1, 0.25}});
+  const std::string conv = markdown_convergence_table({{"paper", {{1, 1, 0.5}, {2, 2, 0.1}}}, {"modal", {{1, 1, 0.25}}}});
+  EXPECT_NE(conv.find("| Modes used | paper: mode added | paper: rel. error of Z | modal: mode added |"), std::string::npos) << conv;
   EXPECT_NE(conv.find("| 2 | 2 | 0.1 | | |"), std::string::npos) << conv;
 }
 

@@ -1,3 +1,27 @@
 # Thermal load cases on the truth plant: free-expansion and thermal-curvature validation of the coupling, and
 # the "thermal" section reader.
 rtb_test(thermal_load_tests LABEL validation SOURCES thermal_load_test.cpp LIBS rtb_thermal_load)
+# The model-versus-truth procedure of issue 4 on the truth plant (lower_left models, a simply supported plate).
+rtb_test(plate_models_tests LABEL validation SOURCES plate_models_test.cpp LIBS rtb_verify)
+
+# `rtb model` and `rtb compare`: JSON keys, no NaN (nlohmann writes a non-finite number as null), exit 2 for an
+# unknown plate.
+if(TARGET rtb)
+  function(rtb_model_cli_test name rc regex)
+    add_test(NAME ModelCli.${name}
+             COMMAND ${CMAKE_COMMAND} -DRTB=$<TARGET_FILE:rtb> "-DARGS=${ARGN}" -DEXPECT_RC=${rc}
+                     "-DEXPECT_REGEX=${regex}" "-DFORBID_REGEX=null"
+                     -P ${PROJECT_SOURCE_DIR}/tests/lqr/run_cli.cmake)
+    set_tests_properties(ModelCli.${name} PROPERTIES LABELS validation)
+  endfunction()
+  rtb_model_cli_test(ModelJson 0
+                     "\"Z\": \\[.*\"condition_number\":.*\"fit_rms_rel\":.*\"method\": \"paper\".*\"modes_used\": \\[.*\"plate\": \"lower_left\""
+                     model --plate lower_left --json)
+  rtb_model_cli_test(ModelResidualJson 0 "\"method\": \"modal_residual\""
+                     model --plate lower_left --method modal_residual --json)
+  rtb_model_cli_test(CompareJson 0
+                     "\"cases\": \\[.*\"methods\": {.*\"measured\": {.*\"correlation\":.*\"max_node_rel_error\":.*\"rel_error_fro\":.*\"modal\": {.*\"paper\": {.*\"nodal\": {.*\"plate\": \"lower_left\""
+                     compare --plate lower_left --json)
+  rtb_model_cli_test(CompareUnknownPlateIsExit2 2 "no such plate" compare --plate nosuch)
+  rtb_model_cli_test(ModelUnknownPlateIsExit2 2 "no such plate" model --plate nosuch --json)
+endif()
