@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 
 #include "core/error.h"
@@ -43,6 +44,24 @@ TEST(ReflectorModelJson, ComparisonCarriesMetricsPerMethodAndEveryCase) {
   EXPECT_EQ(j.at("cases")[0].at("name"), "paper-alternating");
   EXPECT_EQ(j.at("cases")[0].at("models").at("paper").at("node_rel_errors").size(), 2u);
   EXPECT_THROW(comparison_json("p", cases, {{"paper", truth.leftCols(1)}}, {"truth", truth}), ConfigError);
+}
+
+TEST(ReflectorModelJson, ConvergenceSeriesArePerLabelWithTheirOwnModeNumbers) {
+  Eigen::MatrixXd ref(2, 2);
+  ref << 1, 2, 3, 4;
+  // Z_n = (1 - 2^-n) Z_ref has relative error exactly 2^-n (a power of two: exact in binary floating point).
+  const auto series = convergence_series({5, 7, 9}, [&](int n) { return Eigen::MatrixXd((1 - std::ldexp(1.0, -n)) * ref); }, ref);
+  ASSERT_EQ(series.size(), 3u);
+  for (int n = 1; n <= 3; ++n) {
+    EXPECT_EQ(series[std::size_t(n - 1)].modes_used, n);
+    EXPECT_DOUBLE_EQ(series[std::size_t(n - 1)].rel_error, std::ldexp(1.0, -n));
+  }
+  EXPECT_EQ(series[2].last_mode, 9);
+  const nlohmann::json j = convergence_json({{"paper", series}, {"modal_pair", {series[0]}}});
+  ASSERT_EQ(j.at("paper").size(), 3u);
+  EXPECT_EQ(j.at("paper")[1].at("last_mode"), 7);
+  ASSERT_EQ(j.at("modal_pair").size(), 1u);
+  EXPECT_DOUBLE_EQ(j.at("modal_pair")[0].at("rel_error").get<double>(), 0.5);
 }
 
 }  // namespace
