@@ -22,6 +22,10 @@ if(TARGET rtb)
   rtb_model_cli_test(CompareJson 0
                      "\"cases\": \\[.*\"methods\": {.*\"measured\": {.*\"correlation\":.*\"max_node_rel_error\":.*\"rel_error_fro\":.*\"modal\": {.*\"paper\": {.*\"nodal\": {.*\"plate\": \"lower_left\""
                      compare --plate lower_left --json)
+  rtb_model_cli_test(CompareAllPlatesJson 0
+                     "\"plates\": \\[.*\"plate\": \"retainer\".*\"plate\": \"lower_left\".*\"plate\": \"upper_left\".*\"plate\": \"lower_right\".*\"plate\": \"upper_right\""
+                     compare --plate all --json)
+  rtb_model_cli_test(ModelAllIsExit2 2 "builds one plate" model --plate all)
   rtb_model_cli_test(CompareUnknownPlateIsExit2 2 "no such plate" compare --plate nosuch)
   rtb_model_cli_test(ModelUnknownPlateIsExit2 2 "no such plate" model --plate nosuch --json)
 endif()
