@@ -154,6 +154,9 @@ TEST(PlateModelsValidation, PaperModelOnASimplySupportedPlateAgreesWithinTruncat
       << stiffness_term / Zs.norm() << ", fit " << fit_term / Zs.norm();
   // And the agreement is close in absolute terms: the paper's own criterion, the trend, holds.
   EXPECT_GT(reflector::pearson_correlation(paper.Z, Zs), 0.95);
+  std::printf("ss plate, k(i,i)/omega_i^2 - 1 per mode:");
+  for (Eigen::Index k = 0; k < N; ++k) std::printf(" %d:%.3g", paper.mode_numbers[std::size_t(k)], E(k, k));
+  std::printf("\n");
   std::printf("ss plate: paper rel. error %.4g (truncation %.4g, stiffness %.4g, fit %.4g), |E| %.3g\n",
               err / Zs.norm(), truncation / Zs.norm(), stiffness_term / Zs.norm(), fit_term / Zs.norm(), e2);
 }
