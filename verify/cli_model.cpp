@@ -77,7 +77,12 @@ const Eigen::MatrixXd& method_matrix(const PlateModels& pm, const std::string& m
   if (method == "modal") return pm.modal.Z;
   if (method == "modal_pair") return pm.modal_pair;
   if (method == "modal_residual") return pm.modal_residual;
-  if (method == "modal_stroke") return pm.modal_stroke;
+  if (method == "modal_stroke") {
+    if (pm.modal_stroke.size() == 0) {
+      throw ConfigError("--method modal_stroke: the exported modes do not move every stack independently; raise --count");
+    }
+    return pm.modal_stroke;
+  }
   if (method == "modal_residual_nodal") return pm.modal_residual_nodal;
   if (method == "measured_nodal") return pm.measured_nodal;
   return pm.measured;

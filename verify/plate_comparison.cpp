@@ -29,6 +29,7 @@ LoadDefinitionComparison compare_definition(const std::string& definition, const
   d.definition = definition;
   d.truth = {"truth", truth};
   for (const auto& z : zs) {
+    if (z.Z.size() == 0) continue;  // a model that is not defined for this export (modal_stroke)
     d.models.push_back({z.label, reflector::model_displacements(z.Z, cases)});
     d.methods.push_back({z.label, reflector::compare_displacements(d.models.back().Y, truth),
                          reflector::relative_frobenius_error(z.Z, measured)});

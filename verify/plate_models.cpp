@@ -163,10 +163,8 @@ PlateModels build_plate_models(TruthPlant& plant, StaticSolver& solver, const st
       across += pm.pair_factors.in.col(k) * pm.pair_factors.in.col(k).transpose() / pm.pair_factors.omega2[k];
     for (Eigen::Index j = 0; j < S; ++j) compliance[j] = 1.0 / model.actuators[pm.actuators[std::size_t(j)]].piezo.stiffness;
     const Eigen::FullPivLU<Eigen::MatrixXd> lu(across);
-    if (!lu.isInvertible()) {
-      throw ModelError("plate '" + plate + "': the exported modes do not move every stack of the plate; export more modes (--count)");
-    }
-    pm.modal_stroke = pm.modal_pair * lu.solve(Eigen::MatrixXd(compliance.asDiagonal()));
+    // Fewer effective modes than stacks leave A singular: the model is then not defined (left empty).
+    if (lu.isInvertible()) pm.modal_stroke = pm.modal_pair * lu.solve(Eigen::MatrixXd(compliance.asDiagonal()));
   }
 
   // Measured influence matrices: 100 N per actuator (about 0.1 mm, linear to ~1e-5), divided by the force.

@@ -56,7 +56,7 @@ struct PlateModels {
   // stack extends by nearly its free stroke tau/K_T, whatever the truncation. modal_stroke rescales modal_pair
   // so that the model's stack elongations match: Z = modal_pair A^-1 diag(1/K_T), with A the pair modal
   // flexibility across the pairs (actuators x actuators), keeping the modes' split between reflector and truss.
-  Eigen::MatrixXd modal_stroke;
+  Eigen::MatrixXd modal_stroke;            // empty when A is singular (fewer exported modes than stacks)
   ModalFactors pair_factors;               // the per-mode factors of modal_pair (convergence)
 
   // The nodal load definition.
