@@ -22,8 +22,8 @@ std::string pct(double before, double after) {
 }  // namespace
 
 void check_model_key(const std::string& key) {
-  if (key != "paper" && key != "modal" && key != "modal_pair" && key != "measured")
-    throw ConfigError("model '" + key + "' is not known (use paper, modal, modal_pair or measured)");
+  if (key != "paper" && key != "modal" && key != "modal_pair" && key != "modal_residual" && key != "measured")
+    throw ConfigError("model '" + key + "' is not known (use paper, modal, modal_pair, modal_residual or measured)");
 }
 
 AdjustmentCampaign::AdjustmentCampaign(TruthPlant& plant, StaticSolver& solver, ModelLoadCase base)
@@ -52,7 +52,10 @@ Eigen::MatrixXd AdjustmentCampaign::model_z(const AdjustmentSet& set, const std:
       it = plate_models_.emplace(name, build_plate_models(plant_, solver_, name, mode_count, std::nullopt)).first;
     }
     const auto& pm = it->second;
-    const Eigen::MatrixXd& Zp = model == "paper" ? pm.paper.Z : model == "modal" ? pm.modal.Z : pm.modal_pair;
+    const Eigen::MatrixXd& Zp = model == "paper"        ? pm.paper.Z
+                                : model == "modal"      ? pm.modal.Z
+                                : model == "modal_pair" ? pm.modal_pair
+                                                        : pm.modal_residual;
     const Eigen::Index n = Zp.rows();
     if (at + n > S) throw ModelError("adjustment: plate models of " + set.label + " have more actuators than the set");
     Z.block(at, at, n, n) = Zp;

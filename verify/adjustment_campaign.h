@@ -18,7 +18,7 @@
 
 namespace rtb {
 
-// "paper", "modal", "modal_pair" or "measured"; throws ConfigError otherwise.
+// "paper", "modal", "modal_pair", "modal_residual" or "measured"; throws ConfigError otherwise.
 void check_model_key(const std::string& key);
 
 struct AdjustmentCaseOptions {

@@ -64,8 +64,8 @@ void add_adjust_command(CLI::App& root) {
   cmd->add_option("--plate", o->plate, "Plate whose actuators adjust it, or all (one MIMO loop); default lower_left");
   cmd->add_option("--controller", o->controller, "lqr | pi (single-loop) | mpi (multivariable PI) | lsq (iterated least squares)")
       ->check(CLI::IsMember({"lqr", "pi", "mpi", "lsq"}));
-  cmd->add_option("--model", o->model, "Approximate model the controller is designed on: paper | modal | modal_pair | measured")
-      ->check(CLI::IsMember({"paper", "modal", "modal_pair", "measured"}));
+  cmd->add_option("--model", o->model, "Approximate model the controller is designed on: paper | modal | modal_pair | modal_residual | measured")
+      ->check(CLI::IsMember({"paper", "modal", "modal_pair", "modal_residual", "measured"}));
   cmd->add_option("--load-case", o->load_case, "Initial deformation from this load case of the description instead of the thermal case");
   cmd->add_option("--season", o->season, "Thermal case season: equinox (default), summer, winter, autumn or day:N");
   cmd->add_option("--hour", o->hour, "Thermal case local solar time [h]; default 12");

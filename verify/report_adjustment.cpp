@@ -133,7 +133,7 @@ void adjustment_section(Report& rep, const StructureSpec& spec, TruthPlant& plan
       unlimited.push_back(campaign_u.run(set, k, "measured", co));
     }
   }
-  for (const char* m : {"paper", "modal", "modal_pair"}) {
+  for (const char* m : {"paper", "modal", "modal_pair", "modal_residual"}) {
     Report::progress("shape adjustment, unlimited stroke: " + paper_plate + ", LQR on the " + m + " model");
     unlimited.push_back(campaign_u.run(paper_plate, ControllerKind::lqr, m, co));
   }
