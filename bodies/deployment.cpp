@@ -72,6 +72,15 @@ double areal_mass_of(const PlateMaterial& m) {
 SimTK::Vec3 vec(const Eigen::Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
 Eigen::Vector3d vec(const SimTK::Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 
+// The pose of a body whose frame X_GB has its origin at `origin` (antenna frame, deployed configuration).
+RigidPose pose_of(const SimTK::Transform& X, const Eigen::Vector3d& origin) {
+  RigidPose p;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) p.rotation(i, j) = X.R().asMat33()(i, j);
+  p.translation = vec(X.p()) - p.rotation * origin;
+  return p;
+}
+
 SimTK::MassProperties mass_about(const RigidMassProperties& m, const Eigen::Vector3d& origin) {
   const Eigen::Matrix3d I = m.inertia_about(origin);
   return SimTK::MassProperties(m.mass, vec(Eigen::Vector3d(m.centre - origin)),
@@ -329,6 +338,7 @@ const RigidMassProperties& DeploymentModel::bus_mass() const { return impl_->bus
 Eigen::Vector3d DeploymentModel::hinge_axis(int h) const { return impl_->hinges.at(h).axis; }
 Eigen::Vector3d DeploymentModel::hinge_point(int h) const { return impl_->hinges.at(h).point; }
 const std::vector<SurfaceMesh>& DeploymentModel::stowed_meshes() const { return impl_->stowed; }
+const std::vector<SurfaceMesh>& DeploymentModel::deployed_meshes() const { return impl_->deployed; }
 double DeploymentModel::stowed_clearance() const { return impl_->gap; }
 int DeploymentModel::hinge_count() const { return static_cast<int>(impl_->hinges.size()); }
 
@@ -408,6 +418,13 @@ DeploymentResult DeploymentModel::run(const DeploymentOptions& opt) const {
     out.dissipated.push_back(dissipated.getValue(st));
     out.latch_loss.push_back(log.total_loss);
     out.angular_momentum.push_back(vec(matter.calcSystemCentralMomentum(st)[0]));
+    // Plate poses: a body frame X_GB maps body coordinates to ground. The bus frame is the antenna frame at
+    // t = 0; a wing body's frame sits on its hinge point with the antenna frame's orientation when deployed
+    // (its mass properties are taken about the hinge point), so x = R_GB (x_deployed - point) + p_GB.
+    const SimTK::Transform Xbus = bus.getBodyTransform(st);
+    std::vector<RigidPose> poses(m.spec.plates.size(), pose_of(Xbus, Eigen::Vector3d::Zero()));
+    for (size_t i = 0; i < nh; ++i) poses[m.hinges[i].plate] = pose_of(pins[i].getBodyTransform(st), m.hinges[i].point);
+    out.plate_poses.push_back(std::move(poses));
   };
   sample(s);
   SimTK::RungeKuttaMersonIntegrator integ(system);

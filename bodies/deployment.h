@@ -42,8 +42,19 @@ struct PlateMisalignment {
   Eigen::VectorXd normal_displacement;  // [m] along the surface normal (towards the focus), per node
 };
 
+// A rigid placement x = rotation x_deployed + translation: where a point of a plate, given at its deployed
+// position in the antenna frame, is at one sample time (ground frame, which is the antenna frame at t = 0).
+struct RigidPose {
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+  Eigen::Vector3d apply(const Eigen::Vector3d& x) const { return rotation * x + translation; }
+};
+
 struct DeploymentResult {
   std::vector<double> time;           // [s]
+  // plate_poses[k][p]: pose at time[k] of plate p of the description (spec.plates order). Wing plates move
+  // with their hinge body; the bus-mounted plate, and any plate on no deployment hinge, with the bus.
+  std::vector<std::vector<RigidPose>> plate_poses;
   std::vector<DeployedHinge> hinges;
   std::vector<double> kinetic, potential, dissipated, latch_loss;  // energy histories [J]
   std::vector<Eigen::Vector3d> angular_momentum;  // about the system centre of mass [N m s]
@@ -81,6 +92,8 @@ class DeploymentModel {
   Eigen::Vector3d hinge_point(int hinge) const;
   // Stowed mesh of every plate (the retainer unchanged) and the smallest clear gap between stowed plates [m].
   const std::vector<SurfaceMesh>& stowed_meshes() const;
+  // Deployed mesh of every plate (spec.plates order): the reference geometry that RigidPose places.
+  const std::vector<SurfaceMesh>& deployed_meshes() const;
   double stowed_clearance() const;
   int hinge_count() const;
 

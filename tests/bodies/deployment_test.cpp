@@ -3,6 +3,7 @@
 // and angular momentum conservation, and the latch (lock at its angle, plastic impact loss and impulse).
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "bodies/deployment.h"
@@ -150,6 +151,37 @@ TEST(Deployment, LatchLocksAtItsAngleAndTheImpactIsPlastic) {
   const auto& mis = r.misalignment[0];
   EXPECT_NEAR(mis.rotation, ql, 1e-12);
   EXPECT_NEAR(mis.normal_displacement.cwiseAbs().maxCoeff(), ql * kD1, 1e-9);
+}
+
+TEST(Deployment, PlatePosesPlaceTheDeployedMeshWhereTheHingeAngleSays) {
+  // Free base, damped, latched: the poses come from Simbody's body transforms, the stowed mesh from an
+  // Eigen rotation of the deployed mesh about the hinge axis; both are the same rigid motion at t = 0.
+  const DeploymentModel model(one_hinge(true, 0.1));
+  const auto r = model.run();
+  ASSERT_EQ(r.plate_poses.size(), r.time.size());
+  ASSERT_EQ(r.plate_poses[0].size(), 2u);
+  const auto& deployed = model.deployed_meshes()[1];
+  const auto& stowed = model.stowed_meshes()[1];
+  for (Eigen::Index n = 0; n < deployed.nodes.rows(); ++n) {
+    const Eigen::Vector3d x = r.plate_poses[0][1].apply(deployed.nodes.row(n).transpose());
+    // Two rotations of a point about 1 m from the axis: rounding only (1e-12 m).
+    EXPECT_LT((x - stowed.nodes.row(n).transpose()).norm(), 1e-12) << "node " << n;
+  }
+  // At every sample the wing's pose relative to the bus is the rotation about the hinge axis by
+  // (angle - deployed angle) through the hinge point; Simbody composes the same transform, so the only
+  // error is rounding of the 3 x 3 products (1e-12 on unit rotation entries).
+  const Eigen::Vector3d a = model.hinge_axis(0), c = model.hinge_point(0);
+  for (size_t k = 0; k < r.time.size(); k += 50) {
+    const RigidPose& bus = r.plate_poses[k][0];
+    const RigidPose& wing = r.plate_poses[k][1];
+    const Eigen::Matrix3d rel = bus.rotation.transpose() * wing.rotation;
+    const Eigen::Matrix3d expect = Eigen::AngleAxisd(r.hinges[0].angle[k] - kPi / 2, a).toRotationMatrix();
+    EXPECT_LT((rel - expect).cwiseAbs().maxCoeff(), 1e-12) << "t = " << r.time[k];
+    // The hinge point is fixed on both bodies.
+    EXPECT_LT((wing.apply(c) - bus.apply(c)).norm(), 1e-12) << "t = " << r.time[k];
+  }
+  // The bus turns (reaction of the free base), so the bus pose is not the identity at the end.
+  EXPECT_GT((r.plate_poses.back()[0].rotation - Eigen::Matrix3d::Identity()).norm(), 1e-4);
 }
 
 TEST(Deployment, FixedBaseGravityAndFullOffload) {
