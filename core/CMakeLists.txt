@@ -11,6 +11,7 @@ add_custom_command(
 
 add_library(rtb_core
   atomic_file.cpp
+  staged_folder.cpp
   mode_set_io.cpp
   json_reader.cpp
   spec_json.cpp
