@@ -1,4 +1,8 @@
-# Writes OUT, a C++ file defining rtb::default_antenna_json() that returns the text of IN.
+# Writes OUT, a C++ file defining `const std::string& rtb::FUNC()` that returns the text of IN
+# (FUNC defaults to default_antenna_json).
+if(NOT DEFINED FUNC)
+  set(FUNC default_antenna_json)
+endif()
 file(READ ${IN} text)
 set(delim "rtbjson")
-file(WRITE ${OUT} "// Generated from ${IN}; do not edit.\n#include <string>\nnamespace rtb {\nconst std::string& default_antenna_json() {\n  static const std::string text = R\"${delim}(${text})${delim}\";\n  return text;\n}\n}  // namespace rtb\n")
+file(WRITE ${OUT} "// Generated from ${IN}; do not edit.\n#include <string>\nnamespace rtb {\nconst std::string& ${FUNC}();\nconst std::string& ${FUNC}() {\n  static const std::string text = R\"${delim}(${text})${delim}\";\n  return text;\n}\n}  // namespace rtb\n")

@@ -9,11 +9,34 @@ target_include_directories(rtb_thermal_load PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rtb_thermal_load PUBLIC rtb_bodies rtb_thermal rtb_core)
 rtb_warnings(rtb_thermal_load)
 
+# The paper's controller data (examples/paper_lower_left) embedded in the program (verify/paper_data.h).
+set(RTB_PAPER_CPP)
+foreach(pair "Z.csv;paper_table1_z_csv" "Q.csv;paper_lqr_q_csv" "R.csv;paper_lqr_r_csv")
+  list(GET pair 0 file)
+  list(GET pair 1 func)
+  set(in ${PROJECT_SOURCE_DIR}/examples/paper_lower_left/${file})
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/${func}.cpp)
+  add_custom_command(
+    OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -DIN=${in} -DOUT=${out} -DFUNC=${func} -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+    DEPENDS ${in} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+    COMMENT "Embedding examples/paper_lower_left/${file}")
+  list(APPEND RTB_PAPER_CPP ${out})
+endforeach()
+
 add_library(rtb_verify
   main_job.cpp
+  report_plant.cpp
+  report_models.cpp
+  report_deployment.cpp
+  report_plots.cpp
+  deployment_frames.cpp
   plant_scene.cpp
+  plant_snapshot.cpp
+  paper_data.cpp
   validation_suite.cpp
   plate_models.cpp
+  ${RTB_PAPER_CPP}
 )
 target_include_directories(rtb_verify PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rtb_verify PUBLIC rtb_thermal_load rtb_bodies rtb_reflector rtb_lqr rtb_render rtb_core)
@@ -29,6 +52,7 @@ add_executable(rtb
   cli_thermal.cpp
   cli_model.cpp
   cli_deploy.cpp
+  cli_render.cpp
 )
 target_link_libraries(rtb PRIVATE rtb_verify rtb_thermal_load rtb_bodies rtb_lqr rtb_core CLI11::CLI11)
 rtb_warnings(rtb)

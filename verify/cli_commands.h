@@ -14,5 +14,6 @@ void add_modes_command(CLI::App& root);
 void add_thermal_command(CLI::App& root);
 void add_model_commands(CLI::App& root);  // rtb model, rtb compare
 void add_deploy_command(CLI::App& root);
+void add_render_command(CLI::App& root);   // rtb render
 
 }  // namespace rtb::cli

@@ -15,7 +15,10 @@ void add_run_command(CLI::App& root) {
   };
   auto opt = std::make_shared<Options>();
   cmd->add_option("--config", opt->config, "Structure description (JSON); default: the embedded 5 m antenna");
-  cmd->add_option("--out", opt->out, "Output folder (created if needed)")->required();
+  cmd->add_option("--out", opt->out,
+                  "Output folder, written atomically (built beside it, renamed at the end); an earlier report "
+                  "there is replaced, any other existing folder is refused")
+      ->required();
   cmd->add_flag("--no-validation", opt->no_validation, "Skip the textbook validation summary");
   cmd->add_flag("--no-images", opt->no_images, "Skip snapshots and plots");
   cmd->callback([opt] {

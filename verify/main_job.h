@@ -1,8 +1,16 @@
 // `rtb run`, the main job: on one structure description it runs every campaign RTB has (validation summary,
-// statics of the description's load cases, ...) and writes DIR/report.md (with its images), DIR/report.json
-// (every figure of the report), CSVs and PNGs. Progress on stderr.
+// statics of the description's load cases, modes with mode-shape images, the thermal deformation at the
+// vernal equinox, the approximate models of the lower left plate against the truth plant, the paper's Figure 6,
+// the deployment sequence with its frames) and writes DIR/report.md (with its images), DIR/report.json (every
+// figure of the report), CSVs, PNGs, a GIF and ParaView files. Progress on stderr.
+//
+// The folder is written atomically (core/staged_folder.h): everything is built in `.<DIR name>.staging-<pid>`
+// beside DIR and renamed to DIR at the end; a failed run removes the staging folder and leaves DIR as it was.
+// An existing DIR is replaced as a whole if it is empty or holds a report.json (an earlier run); any other
+// existing DIR, or a file at DIR, is refused with a ConfigError before anything runs.
 #pragma once
 #include <filesystem>
+#include <string>
 
 #include "core/structure_spec.h"
 
@@ -11,6 +19,7 @@ namespace rtb {
 struct MainJobOptions {
   bool validation = true;   // run the textbook validation summary
   bool images = true;       // render snapshots and plots
+  std::string compared_plate = "lower_left";  // plate of the approximate-model comparison
 };
 
 void run_main_job(const StructureSpec& spec, const std::filesystem::path& out_dir, const MainJobOptions& options = {});

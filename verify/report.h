@@ -1,5 +1,5 @@
 // The main job's report: Markdown text, a JSON object holding every figure in it, and the files (CSV, PNG,
-// VTU) written beside it in the output folder. Every file is written atomically (core/atomic_file.h).
+// GIF, VTU) written beside it in the output folder. Every file is written atomically (core/atomic_file.h).
 #pragma once
 #include <nlohmann/json.hpp>
 #include <filesystem>
@@ -10,9 +10,17 @@
 namespace rtb {
 
 struct Report {
-  std::filesystem::path dir;   // output folder (exists)
+  std::filesystem::path dir;   // the folder being written (the staging folder of the main job; exists)
   nlohmann::json json = nlohmann::json::object();
   std::ostringstream md;
+
+  // Records an image or other output file written into `dir`: listed in json["files"] with its caption; images
+  // (png, gif) are also shown in the Markdown.
+  void file(const std::string& name, const std::string& caption) {
+    json["files"].push_back({{"file", name}, {"caption", caption}});
+    const auto ext = std::filesystem::path(name).extension();
+    if (ext == ".png" || ext == ".gif") md << "![" << caption << "](" << name << ")\n\n";
+  }
 
   // Progress line on stderr.
   static void progress(const std::string& what) { std::cerr << "rtb run: " << what << "\n"; }

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   rtb::cli::add_thermal_command(app);
   rtb::cli::add_model_commands(app);
   rtb::cli::add_deploy_command(app);
+  rtb::cli::add_render_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

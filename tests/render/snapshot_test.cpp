@@ -97,6 +97,31 @@ TEST(RenderSnapshot, FlatPlateFromTopShowsTheColourMapAcrossIt) {
   EXPECT_EQ(img.at(1, 1), (Rgb8{255, 255, 255}));
 }
 
+TEST(RenderSnapshot, SymmetricRangePutsZeroAtTheMiddleColour) {
+  // Field g = 4 f - 1 in [-1, 3]: the symmetric range is [-3, 3], so the plate's left edge (g = -1) shows
+  // viridis(1/3), x = -0.5 (g = 0) the middle colour viridis(1/2) and the right edge (g = 3) viridis(1).
+  Scene scene;
+  scene.surfaces.push_back(flat_plate());
+  scene.surfaces[0].field.values = 4.0 * scene.surfaces[0].field.values.array() - 1.0;
+  SnapshotOptions o = top_view_options();
+  o.range = RangeMode::symmetric;
+  const ColourRange r = resolve_range(scene, o);
+  EXPECT_DOUBLE_EQ(r.lo, -3.0);
+  EXPECT_DOUBLE_EQ(r.hi, 3.0);
+  const Image img = renderer().render(scene, o);
+  const SnapshotLayout L = snapshot_layout(o);
+  const int row = L.view_y + L.view_h / 2;
+  const double x_left = pixel_of_x(o, scene, -1.0), x_right = pixel_of_x(o, scene, 1.0);
+  // The same 3-level budget as the linear test above; the sampled pixel centre lies within half a pixel of
+  // the wanted x, where viridis changes by well under one level per pixel.
+  for (const double x : {-0.75, -0.5, 0.0, 0.5}) {
+    const int px = static_cast<int>(std::lround(pixel_of_x(o, scene, x)));
+    const double t = ((4.0 * ((px - x_left) / (x_right - x_left)) - 1.0) + 3.0) / 6.0;
+    EXPECT_LE(max_channel_error(img.at(px, row), viridis(t)), 3) << "x " << x << " t " << t;
+  }
+  EXPECT_LE(max_channel_error(img.at(static_cast<int>(std::lround(pixel_of_x(o, scene, -0.5))), row), viridis(0.5)), 3);
+}
+
 TEST(RenderSnapshot, LightingScalesColoursByTheLambertFactor) {
   Scene scene;
   scene.surfaces.push_back(flat_plate());

@@ -1,3 +1,66 @@
 # Thermal load cases on the truth plant: free-expansion and thermal-curvature validation of the coupling, and
 # the "thermal" section reader.
 rtb_test(thermal_load_tests LABEL validation SOURCES thermal_load_test.cpp LIBS rtb_thermal_load)
+# The main job's outputs from plain data: deployment frames (poses, samples, fixed camera, byte-identical PNG,
+# GIF and ParaView series) and the report plots.
+rtb_test(report_output_tests LABEL unit
+  SOURCES report_output_test.cpp ${PROJECT_SOURCE_DIR}/tests/render/lsan_suppressions.cpp
+  LIBS rtb_verify)
+
+# `rtb render` and `rtb run` command lines: bad options and broken output folders are exit 2 with a message
+# naming the culprit, and a failed `rtb run` leaves no half-written folder (run_cli_folder.cmake).
+if(TARGET rtb)
+  set(cli_tmp ${CMAKE_CURRENT_BINARY_DIR}/cli_tmp)
+  file(MAKE_DIRECTORY ${cli_tmp})
+  function(rtb_verify_cli_test name rc regex)
+    add_test(NAME VerifyCli.${name}
+             COMMAND ${CMAKE_COMMAND} -DRTB=$<TARGET_FILE:rtb> "-DARGS=${ARGN}" -DEXPECT_RC=${rc}
+                     "-DEXPECT_REGEX=${regex}" -P ${PROJECT_SOURCE_DIR}/tests/lqr/run_cli.cmake)
+    set_tests_properties(VerifyCli.${name} PROPERTIES LABELS unit)
+  endfunction()
+  rtb_verify_cli_test(RenderBadWhatIsExit2 2 "--what tree: expected structure, mode, load-case or thermal"
+                      render --what tree --out ${cli_tmp}/a.png)
+  rtb_verify_cli_test(RenderBadRangeIsExit2 2 "--range 5,1: expected two numbers MIN,MAX"
+                      render --what thermal --range 5,1 --out ${cli_tmp}/a.png)
+  rtb_verify_cli_test(RenderBadCameraIsExit2 2 "--camera: .*isometric"
+                      render --camera fisheye --out ${cli_tmp}/a.png)
+  rtb_verify_cli_test(RenderBadScaleIsExit2 2 "--scale .*must be a finite number >= 0"
+                      render --what mode --scale -3 --out ${cli_tmp}/a.png)
+  rtb_verify_cli_test(RenderLoadCaseNeedsName 2 "--what load-case needs --load-case NAME"
+                      render --what load-case --out ${cli_tmp}/a.png)
+  rtb_verify_cli_test(RenderMissingFolderIsExit2 2 "--out .*does not exist"
+                      render --out ${cli_tmp}/no/such/folder/a.png)
+  rtb_verify_cli_test(RenderNotPngIsExit2 2 "--out .*must end in .png" render --out ${cli_tmp}/a.jpg)
+
+  function(rtb_run_folder_test name regex)
+    cmake_parse_arguments(F "" "OUT;PARENT;SETUP;ABSENT;KEEP" "" ${ARGN})
+    set(extra)
+    if(F_SETUP)
+      list(APPEND extra -DSETUP=${F_SETUP})
+    endif()
+    if(F_ABSENT)
+      list(APPEND extra -DEXPECT_ABSENT=${F_ABSENT})
+    endif()
+    if(F_KEEP)
+      list(APPEND extra -DKEEP=${F_KEEP})
+    endif()
+    add_test(NAME VerifyCli.${name}
+             COMMAND ${CMAKE_COMMAND} -DRTB=$<TARGET_FILE:rtb> "-DARGS=run;--no-validation;--out;${F_OUT}"
+                     -DEXPECT_RC=2 "-DEXPECT_REGEX=${regex}" -DPARENT=${F_PARENT} -DOUT=${F_OUT} ${extra}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_folder.cmake)
+    set_tests_properties(VerifyCli.${name} PROPERTIES LABELS unit SKIP_REGULAR_EXPRESSION "skipped: running as root")
+  endfunction()
+  # A path under a regular file: the folder cannot be created.
+  rtb_run_folder_test(RunOutUnderAFileIsExit2 "output folder '.*CMakeLists.txt/report' cannot be made: .*exists and is not a folder"
+                      OUT ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt/report PARENT ${CMAKE_CURRENT_SOURCE_DIR}
+                      ABSENT ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt/report)
+  # A folder that cannot be created even by root (procfs refuses new entries).
+  rtb_run_folder_test(RunOutInProcfsIsExit2 "output folder '/proc/rtb-no-such/report' cannot be made: cannot create output folder '/proc/rtb-no-such'" OUT /proc/rtb-no-such/report
+                      PARENT /proc ABSENT /proc/rtb-no-such)
+  # An existing folder that is not an earlier report is refused and left untouched.
+  rtb_run_folder_test(RunForeignFolderIsRefused "refusing to replace it" OUT ${cli_tmp}/foreign PARENT ${cli_tmp}
+                      SETUP foreign KEEP ${cli_tmp}/foreign/notes.txt)
+  # An unwritable parent folder (skipped when the tests run as root, who may write anywhere).
+  rtb_run_folder_test(RunUnwritableParentIsExit2 "not writable" OUT ${cli_tmp}/readonly/report
+                      PARENT ${cli_tmp}/readonly SETUP readonly ABSENT ${cli_tmp}/readonly/report)
+endif()

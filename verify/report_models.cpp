@@ -1,0 +1,110 @@
+// Report sections on the approximate models and the controllers: the paper's Table 2 procedure on one plate of
+// the truth plant with its bar chart and the Z error against the number of modes, and the paper's Figure 6
+// (PI against LQR on Table 1's data). See report_sections.h.
+#include "core/atomic_file.h"
+#include "lqr/controller_comparison.h"
+#include "reflector/comparison_metrics.h"
+#include "reflector/comparison_table.h"
+#include "reflector/forced_cases.h"
+#include "reflector/model_json.h"
+#include "render/bar_chart.h"
+#include "render/line_plot.h"
+#include "verify/paper_data.h"
+#include "verify/report_format.h"
+#include "verify/report_plots.h"
+#include "verify/report_sections.h"
+
+namespace rtb {
+
+void plate_models_section(Report& rep, ReportContext& ctx, const std::string& plate) {
+  if (!ctx.spec.find_plate(plate)) {
+    rep.md << "## Approximate models\n\nThe description has no plate " << plate << "; section skipped.\n\n";
+    return;
+  }
+  Report::progress("approximate models of " + plate + " (modes, paper model, measured influence matrix)");
+  ctx.plate_models = build_plate_models(ctx.plant, ctx.solver, plate, 40, std::nullopt);
+  const PlateModels& pm = *ctx.plate_models;
+  const int S = int(pm.actuators.size());
+  const auto cases = reflector::default_forced_cases(S);
+  Report::progress("Table 2 procedure: " + std::to_string(cases.size()) + " forced cases on the truth plant");
+  const reflector::LabelledDisplacements truth{
+      "truth", truth_response(ctx.solver, ctx.model(), pm.actuators, reflector::forces_matrix(cases, S))};
+  const std::vector<reflector::LabelledDisplacements> models = {
+      {"paper", reflector::model_displacements(pm.paper.Z, cases)},
+      {"modal", reflector::model_displacements(pm.modal.Z, cases)},
+      {"modal_pair", reflector::model_displacements(pm.modal_pair, cases)},
+      {"measured", reflector::model_displacements(pm.measured, cases)}};
+  auto j = reflector::comparison_json(plate, cases, models, truth);
+  const auto conv_paper = reflector::paper_convergence(pm.paper, pm.measured);
+  const auto conv_modal = reflector::modal_convergence(pm.modal, pm.measured);
+  j["convergence"] = reflector::convergence_json(conv_paper, conv_modal);
+  j["modal_pair_rel_error_of_Z"] = reflector::relative_frobenius_error(pm.modal_pair, pm.measured);
+  j["paper_modes_used"] = pm.paper.mode_numbers;
+  rep.json["approximate_models"] = j;
+  std::vector<reflector::LabelledMetrics> rows;
+  for (const auto& m : models) rows.push_back({m.label, reflector::compare_displacements(m.Y, truth.Y)});
+  rep.md << "## Approximate models of " << plate << " against the truth plant\n\n"
+         << "The paper's model (Eq. 1-14, modes";
+  for (int m : pm.paper.mode_numbers) rep.md << " " << m;
+  rep.md << "), the modal-flexibility model (" << pm.modal.mode_numbers.size() << " modes, force on the reflector), "
+         << "the same with the actuator as a force pair (modal_pair) and the measured influence matrix, against "
+            "static solves of the truth plant (the paper's Table 2 procedure, docs/approximate-model.md).\n\n"
+         << reflector::markdown_metrics_table(rows) << "\n"
+         << reflector::markdown_case_table(cases, 0, models, truth) << "\n"
+         << "Z of modal_pair against measured: relative Frobenius error "
+         << fmt(reflector::relative_frobenius_error(pm.modal_pair, pm.measured)) << "\n\n"
+         << "### Z error against the number of modes (relative Frobenius, reference: measured)\n\n"
+         << reflector::markdown_convergence_table(conv_paper, conv_modal) << "\n";
+  if (!ctx.renderer) return;
+  std::vector<std::string> nodes, series = {"truth"};
+  for (int i = 0; i < S; ++i) nodes.push_back(std::to_string(i + 1));
+  Eigen::MatrixXd d(S, 1 + Eigen::Index(models.size()));
+  d.col(0) = truth.Y.col(0);
+  for (std::size_t m = 0; m < models.size(); ++m) {
+    series.push_back(models[m].label);
+    d.col(Eigen::Index(m) + 1) = models[m].Y.col(0);
+  }
+  render::write_bar_chart(rep.dir / "table2_models.png",
+                          model_truth_bar_chart(plate + ", case " + cases[0].name + ": models against truth", nodes,
+                                                series, d));
+  rep.file("table2_models.png", "models against truth, case " + cases[0].name);
+  render::write_line_plot(rep.dir / "z_convergence.png",
+                          convergence_plot(plate + ": Z error against the number of modes",
+                                           {{"paper model", conv_paper}, {"modal flexibility", conv_modal}}));
+  rep.file("z_convergence.png", "Z error against the number of modes");
+}
+
+void controllers_section(Report& rep, ReportContext& ctx) {
+  Report::progress("controllers on the paper's Table 1 data (Figure 6)");
+  const auto& p = paper_controller_data();
+  const int steps = 30;
+  const auto runs = lqr::compare_pi_and_lqr(p.Z, p.Q, p.R, p.y0, steps, lqr::PiTuning{},
+                                            lqr::ActuatorLimits::unlimited(p.Z.cols()));
+  lqr::write_trajectories_csv(rep.dir / "figure6_trajectories.csv", runs);
+  rep.md << "## Controllers on the paper's data (Figure 6)\n\nSingle-loop PI (detuned for the coupling, gain "
+            "margin 2), multivariable PI and LQR (Q, R of Section 4) on the linear adjustment model Y(k+1) = Y(k) + "
+            "Z U(k) with Table 1's Z, from the illustrative initial displacement y0 = (";
+  for (Eigen::Index i = 0; i < p.y0.size(); ++i) rep.md << (i ? ", " : "") << p.y0(i);
+  rep.md << ") um (docs/lqr.md). Node 1:\n\n| step |";
+  for (const auto& r : runs) rep.md << " " << r.controller << " [um] |";
+  rep.md << "\n|---|";
+  for (std::size_t i = 0; i < runs.size(); ++i) rep.md << "---|";
+  rep.md << "\n";
+  auto& js = rep.json["figure6"];
+  js["y0_um"] = std::vector<double>(p.y0.data(), p.y0.data() + p.y0.size());
+  for (const auto& r : runs) {
+    js["node1_um"][r.controller] = std::vector<double>(r.y.col(0).data(), r.y.col(0).data() + r.y.rows());
+  }
+  for (int k : {0, 1, 2, 3, 6, 12, 30}) {
+    rep.md << "| " << k << " |";
+    for (const auto& r : runs) rep.md << " " << fmt(r.y(k, 0)) << " |";
+    rep.md << "\n";
+  }
+  rep.md << "\nEvery step of every controller: `figure6_trajectories.csv`.\n\n";
+  rep.file("figure6_trajectories.csv", "Figure 6 trajectories");
+  if (!ctx.renderer) return;
+  render::write_line_plot(rep.dir / "figure6.png", figure6_plot(runs, 0, "µm"));
+  rep.file("figure6.png", "Figure 6: node 1 under PI and LQR");
+}
+
+}  // namespace rtb

@@ -1,0 +1,44 @@
+// The sections of the main job's report (verify/main_job.h), one function each, in report order. Each appends
+// its Markdown to rep.md, its figures to rep.json and writes its files into rep.dir; `ctx.renderer` is null
+// when images are off.
+#pragma once
+#include <memory>
+#include <optional>
+
+#include "bodies/static_solver.h"
+#include "bodies/truth_plant.h"
+#include "render/snapshot_renderer.h"
+#include "verify/plate_models.h"
+#include "verify/report.h"
+
+namespace rtb {
+
+struct ReportContext {
+  const StructureSpec& spec;
+  TruthPlant& plant;
+  StaticSolver& solver;
+  render::SnapshotRenderer* renderer = nullptr;
+  // Filled by thermal_section: the vernal-equinox thermal deformation (the starting point of adjustment).
+  std::optional<StaticResult> thermal;
+  // Filled by plate_models_section: the approximate models of the compared plate (lower_left by default).
+  std::optional<PlateModels> plate_models;
+  const StructureModel& model() const { return plant.model(); }
+};
+
+void structure_section(Report& rep, ReportContext& ctx);
+void validation_section(Report& rep);
+void static_section(Report& rep, ReportContext& ctx);
+void modes_section(Report& rep, ReportContext& ctx);
+void thermal_section(Report& rep, ReportContext& ctx);
+// The approximate models of `plate` against the truth plant (Table 2 procedure, bar chart of the first forced
+// case, Z error against the number of modes).
+void plate_models_section(Report& rep, ReportContext& ctx, const std::string& plate);
+// The paper's Figure 6 on its own Table 1 data (embedded, verify/paper_data.h).
+void controllers_section(Report& rep, ReportContext& ctx);
+void deployment_section(Report& rep, ReportContext& ctx);
+
+// Shape adjustment (issue 6, to be added by the integrator): Figure 7 node curves against the adjustment step
+// and before/after snapshots, from ctx.thermal (initial deformation) and ctx.plate_models (the controller's Z).
+// Its call site is marked in main_job.cpp.
+
+}  // namespace rtb
