@@ -1,6 +1,8 @@
 // Report sections on the approximate models and the controllers: the paper's Table 2 procedure on one plate of
 // the truth plant with its bar chart and the Z error against the number of modes, and the paper's Figure 6
 // (PI against LQR on Table 1's data). See report_sections.h.
+#include <algorithm>
+
 #include "core/atomic_file.h"
 #include "lqr/controller_comparison.h"
 #include "reflector/comparison_metrics.h"
@@ -64,10 +66,30 @@ void plate_models_section(Report& rep, ReportContext& ctx, const std::string& pl
     series.push_back(models[m].label);
     d.col(Eigen::Index(m) + 1) = models[m].Y.col(0);
   }
+  const std::string title = plate + ", case " + cases[0].name;
   render::write_bar_chart(rep.dir / "table2_models.png",
-                          model_truth_bar_chart(plate + ", case " + cases[0].name + ": models against truth", nodes,
-                                                series, d));
+                          model_truth_bar_chart(title + ": models against truth", nodes, series, d));
   rep.file("table2_models.png", "models against truth, case " + cases[0].name);
+  // A model far off the truth flattens the truth's bars: the same chart with only the models within 10 x the
+  // truth's largest displacement, when some are not.
+  const auto near = columns_near(d, 0, 10.0);
+  if (near.size() < series.size() && near.size() > 1) {
+    Eigen::MatrixXd dn(d.rows(), Eigen::Index(near.size()));
+    std::vector<std::string> sn;
+    std::string left_out;
+    for (std::size_t i = 0; i < near.size(); ++i) {
+      dn.col(Eigen::Index(i)) = d.col(near[i]);
+      sn.push_back(series[std::size_t(near[i])]);
+    }
+    for (std::size_t c = 0; c < series.size(); ++c) {
+      if (std::find(near.begin(), near.end(), int(c)) == near.end()) left_out += (left_out.empty() ? "" : ", ") + series[c];
+    }
+    render::write_bar_chart(rep.dir / "table2_models_near_truth.png",
+                            model_truth_bar_chart(title + " (without " + left_out + ")", nodes, sn, dn));
+    rep.md << "Models within 10 x the truth's largest displacement (left out: " << left_out << "):\n\n";
+    rep.file("table2_models_near_truth.png", "models near the truth, case " + cases[0].name);
+    rep.json["approximate_models"]["bar_chart_left_out"] = left_out;
+  }
   render::write_line_plot(rep.dir / "z_convergence.png",
                           convergence_plot(plate + ": Z error against the number of modes",
                                            {{"paper model", conv_paper}, {"modal flexibility", conv_modal}}));

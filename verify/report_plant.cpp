@@ -25,7 +25,7 @@ void snapshot(Report& rep, ReportContext& ctx, const Eigen::MatrixX3d& d, const 
   PlantSnapshotRequest q;
   const auto s = displacement_snapshot(ctx.model(), d, q, title, label);
   ctx.renderer->render_to_png(s.scene, s.options, rep.dir / file);
-  rep.json["images_scale"][file] = s.options.deformation_scale;
+  rep.json["deformation_scale"][file] = s.options.deformation_scale;
   rep.file(file, caption);
 }
 

@@ -42,11 +42,24 @@ render::BarChartSpec model_truth_bar_chart(const std::string& title, const std::
   render::BarChartSpec b;
   b.title = title;
   b.x_label = "Node";
-  b.y_label = "Normal displacement [µm]";
+  // Micrometres, or millimetres once values reach 1000 um (so the axis labels keep at most four digits and
+  // PLplot draws no separate exponent).
+  const bool mm = d.size() && d.cwiseAbs().maxCoeff() >= 1e-3;
+  b.y_label = mm ? "Normal displacement [mm]" : "Normal displacement [µm]";
   b.groups = nodes;
   b.series = series;
-  b.values = d * 1e6;
+  b.values = d * (mm ? 1e3 : 1e6);
   return b;
+}
+
+std::vector<int> columns_near(const Eigen::MatrixXd& d, int reference, double factor) {
+  if (reference < 0 || reference >= d.cols()) throw ConfigError("columns_near: reference column out of range");
+  const double ref = d.col(reference).cwiseAbs().maxCoeff();
+  std::vector<int> out;
+  for (int c = 0; c < int(d.cols()); ++c) {
+    if (c == reference || d.col(c).cwiseAbs().maxCoeff() <= factor * ref) out.push_back(c);
+  }
+  return out;
 }
 
 render::LinePlotSpec convergence_plot(

@@ -20,10 +20,14 @@ namespace rtb {
 render::LinePlotSpec figure6_plot(const std::vector<lqr::Trajectory>& runs, int node, const std::string& unit);
 
 // Table 2 style: `displacement` is nodes x series [m] (for instance column 0 the truth plant, the others the
-// models, one forced case), shown in micrometres, one group of bars per node. ConfigError when the label counts
-// do not match the matrix or a value is not finite.
+// models, one forced case), shown in micrometres (millimetres when a value reaches 1 mm), one group of bars per
+// node. ConfigError when the label counts do not match the matrix or a value is not finite.
 render::BarChartSpec model_truth_bar_chart(const std::string& title, const std::vector<std::string>& nodes,
                                            const std::vector<std::string>& series, const Eigen::MatrixXd& displacement);
+
+// The columns of `displacement` whose largest |value| is within `factor` of column `reference`'s (the
+// reference included), to draw models near the truth on a scale where the truth is visible.
+std::vector<int> columns_near(const Eigen::MatrixXd& displacement, int reference, double factor);
 
 // Relative Frobenius error of Z against the number of modes used, one series per model, logarithmic y.
 // Points with a zero error (exact) cannot be drawn on a log axis and are left out; ConfigError when a series

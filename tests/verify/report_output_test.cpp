@@ -169,6 +169,14 @@ TEST(ReportPlots, BarChartIsInMicrometresAndChecksItsLabels) {
   EXPECT_EQ(b.values, d * 1e6);
   EXPECT_NE(b.y_label.find("[µm]"), std::string::npos);
   EXPECT_THROW(model_truth_bar_chart("t", {"1"}, {"truth", "paper"}, d), ConfigError);
+  // From 1 mm on the chart is in millimetres (four-digit axis labels at most).
+  d(1, 1) = -2e-3;
+  const auto m = model_truth_bar_chart("t", {"1", "2"}, {"truth", "paper"}, d);
+  EXPECT_EQ(m.values, d * 1e3);
+  EXPECT_NE(m.y_label.find("[mm]"), std::string::npos);
+  // Columns near the reference: column 1 peaks at 2 mm, 67 x column 0's 30 um.
+  EXPECT_EQ(columns_near(d, 0, 10.0), (std::vector<int>{0}));
+  EXPECT_EQ(columns_near(d, 0, 100.0), (std::vector<int>{0, 1}));
   d(0, 0) = std::nan("");
   EXPECT_THROW(model_truth_bar_chart("t", {"1", "2"}, {"truth", "paper"}, d), ConfigError);
 }
