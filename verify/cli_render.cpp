@@ -48,8 +48,8 @@ void add_render_command(CLI::App& root) {
     PlantSnapshotRequest q;
     q.what = snapshot_subject_from_name(opt->what);
     q.mode = opt->mode;
-    if (q.what == SnapshotSubject::mode && q.mode < 1) {
-      throw ConfigError("--mode " + std::to_string(q.mode) + ": modes are numbered from 1");
+    if (q.what == SnapshotSubject::mode && (q.mode < 1 || q.mode > 400)) {
+      throw ConfigError("--mode " + std::to_string(q.mode) + ": modes are numbered from 1 to at most 400");
     }
     if (q.what == SnapshotSubject::load_case && opt->load_case.empty()) {
       throw ConfigError("--what load-case needs --load-case NAME");

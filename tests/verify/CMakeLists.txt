@@ -26,11 +26,20 @@ if(TARGET rtb)
                       render --camera fisheye --out ${cli_tmp}/a.png)
   rtb_verify_cli_test(RenderBadScaleIsExit2 2 "--scale .*must be a finite number >= 0"
                       render --what mode --scale -3 --out ${cli_tmp}/a.png)
+  rtb_verify_cli_test(RenderModeOutOfRangeIsExit2 2 "--mode 0: modes are numbered from 1"
+                      render --what mode --mode 0 --out ${cli_tmp}/a.png)
   rtb_verify_cli_test(RenderLoadCaseNeedsName 2 "--what load-case needs --load-case NAME"
                       render --what load-case --out ${cli_tmp}/a.png)
   rtb_verify_cli_test(RenderMissingFolderIsExit2 2 "--out .*does not exist"
                       render --out ${cli_tmp}/no/such/folder/a.png)
   rtb_verify_cli_test(RenderNotPngIsExit2 2 "--out .*must end in .png" render --out ${cli_tmp}/a.jpg)
+  # One real snapshot (builds the default antenna's plant: a validation-label test, not run under the sanitizers).
+  add_test(NAME VerifyCli.RenderThermalPlatePng
+           COMMAND ${CMAKE_COMMAND} -DRTB=$<TARGET_FILE:rtb>
+                   "-DARGS=render;--what;thermal;--plate;lower_left;--camera;top;--out;${cli_tmp}/thermal_ll.png"
+                   -DEXPECT_RC=0 "-DEXPECT_REGEX=wrote .*thermal_ll.png \\(deformation scale [0-9]+\\)"
+                   -P ${PROJECT_SOURCE_DIR}/tests/lqr/run_cli.cmake)
+  set_tests_properties(VerifyCli.RenderThermalPlatePng PROPERTIES LABELS validation)
 
   function(rtb_run_folder_test name regex)
     cmake_parse_arguments(F "" "OUT;PARENT;SETUP;ABSENT;KEEP" "" ${ARGN})
