@@ -12,6 +12,8 @@
 
 namespace rtb {
 
+using report::fmt;
+
 namespace {
 
 // Every file the report lists must be in the folder before it is published.

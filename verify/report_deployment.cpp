@@ -8,6 +8,8 @@
 
 namespace rtb {
 
+using report::fmt;
+
 void deployment_section(Report& rep, ReportContext& ctx) {
   Report::progress("deployment and locking sequence");
   const DeploymentModel model(ctx.spec);

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <string>
 
-namespace rtb {
+namespace rtb::report {
 
 inline std::string fmt(double v, int digits = 3) {
   std::ostringstream s;
@@ -16,4 +16,4 @@ inline std::string fmt(double v, int digits = 3) {
 
 inline double rms(const Eigen::VectorXd& v) { return v.size() ? std::sqrt(v.squaredNorm() / double(v.size())) : 0.0; }
 
-}  // namespace rtb
+}  // namespace rtb::report

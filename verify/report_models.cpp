@@ -18,6 +18,8 @@
 
 namespace rtb {
 
+using report::fmt;
+
 void plate_models_section(Report& rep, ReportContext& ctx, const std::string& plate) {
   if (!ctx.spec.find_plate(plate)) {
     rep.md << "## Approximate models\n\nThe description has no plate " << plate << "; section skipped.\n\n";

@@ -17,6 +17,9 @@
 
 namespace rtb {
 
+using report::fmt;
+using report::rms;
+
 namespace {
 
 void snapshot(Report& rep, ReportContext& ctx, const Eigen::MatrixX3d& d, const std::string& title,
