@@ -1,8 +1,8 @@
 # Runs one `rtb` command line that must fail on its output folder, and checks the exit code, the message and
 # that nothing half-written was left: no staging folder beside the output folder, and the output folder either
 # absent (EXPECT_ABSENT) or still holding the file KEEP with its contents.
-# -DRTB=<path> -DARGS=<;-list> -DEXPECT_RC=<int> -DEXPECT_REGEX=<regex> -DPARENT=<folder to search for staging>
-# [-DEXPECT_ABSENT=<path>] [-DKEEP=<file that must still exist>] [-DSETUP=foreign|readonly] [-DOUT=<out folder>]
+# -DRTB=<path> -DARGS=<;-list> -DEXPECT_RC=<int> -DEXPECT_REGEX=<regex> -DOUT=<out folder> -DPARENT=<its parent>
+# [-DEXPECT_ABSENT=<path>] [-DKEEP=<file that must still exist>] [-DSETUP=foreign|readonly]
 if(SETUP STREQUAL "foreign")
   file(REMOVE_RECURSE ${OUT})
   file(MAKE_DIRECTORY ${OUT})
@@ -24,8 +24,10 @@ include(${CMAKE_CURRENT_LIST_DIR}/../lqr/run_cli.cmake)
 if(SETUP STREQUAL "readonly")
   execute_process(COMMAND chmod 0755 ${PARENT})
 endif()
+get_filename_component(name ${OUT} NAME)
 if(IS_DIRECTORY ${PARENT})
-  file(GLOB staging LIST_DIRECTORIES true "${PARENT}/.*.staging-*" "${PARENT}/.*.old-*")
+  # Only this output's staging names: other tests may be writing beside it at the same time.
+  file(GLOB staging LIST_DIRECTORIES true "${PARENT}/.${name}.staging-*" "${PARENT}/.${name}.old-*")
   if(staging)
     message(FATAL_ERROR "half-written folders left behind: ${staging}")
   endif()
