@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "verify/number_text.h"
+#include "verify/report_format.h"
 
 namespace rtb {
 
@@ -84,7 +84,7 @@ AdjustmentCase AdjustmentCampaign::run(const std::string& set_name, ControllerKi
   if (!(design.radius_on_truth < 1.0) && !o.force) {
     c.refused = true;
     c.refusal = "the loop of " + c.controller + " designed on the " + model + " model has spectral radius " +
-                number_text(design.radius_on_truth, 4) + " >= 1 with the truth plant's measured Z of " + set.label +
+                report::fmt(design.radius_on_truth, 4) + " >= 1 with the truth plant's measured Z of " + set.label +
                 ": it would diverge (pass --force to run it anyway)";
     c.bound = least_squares_bound(plant, inf, plant.apply(Eigen::VectorXd::Zero(Eigen::Index(set.actuators.size()))));
     return c;
@@ -170,9 +170,9 @@ std::string adjustment_markdown_table(const std::vector<AdjustmentCase>& cases) 
        "reduction | panel before [um] | panel after [um] | reduction | LSQ panel bound [um] | max V | saturated |\n"
        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : cases) {
-    s << "| " << c.set << " | " << c.controller << " | " << c.model << " | " << number_text(c.radius_on_truth, 6) << " | ";
+    s << "| " << c.set << " | " << c.controller << " | " << c.model << " | " << report::fmt(c.radius_on_truth, 6) << " | ";
     if (c.refused) {
-      s << "refused (diverges) | | | | | | | " << number_text(c.bound.rms_panel * 1e6) << " | | |\n";
+      s << "refused (diverges) | | | | | | | " << report::fmt(c.bound.rms_panel * 1e6) << " | | |\n";
       continue;
     }
     const auto& r = c.run;
@@ -182,10 +182,10 @@ std::string adjustment_markdown_table(const std::vector<AdjustmentCase>& cases) 
       vmax = std::max(vmax, st.max_abs_voltage);
       saturated += st.saturated ? 1 : 0;
     }
-    s << r.adjustments() << " | " << number_text(r.before().rms_nodes * 1e6) << " | " << number_text(r.after().rms_nodes * 1e6)
-      << " | " << pct(r.before().rms_nodes, r.after().rms_nodes) << " | " << number_text(r.before().rms_panel * 1e6) << " | "
-      << number_text(r.after().rms_panel * 1e6) << " | " << pct(r.before().rms_panel, r.after().rms_panel) << " | "
-      << number_text(c.bound.rms_panel * 1e6) << " | " << number_text(vmax) << " | " << saturated << " of " << r.adjustments()
+    s << r.adjustments() << " | " << report::fmt(r.before().rms_nodes * 1e6) << " | " << report::fmt(r.after().rms_nodes * 1e6)
+      << " | " << pct(r.before().rms_nodes, r.after().rms_nodes) << " | " << report::fmt(r.before().rms_panel * 1e6) << " | "
+      << report::fmt(r.after().rms_panel * 1e6) << " | " << pct(r.before().rms_panel, r.after().rms_panel) << " | "
+      << report::fmt(c.bound.rms_panel * 1e6) << " | " << report::fmt(vmax) << " | " << saturated << " of " << r.adjustments()
       << " |\n";
   }
   return s.str();

@@ -1,12 +1,12 @@
-// The main job's shape-adjustment section (see report_adjustment.h).
-#include "verify/report_adjustment.h"
+// The main job's shape-adjustment section (verify/report_sections.h).
+#include "verify/report_sections.h"
 
 #include <algorithm>
 #include <iomanip>
 #include <sstream>
 
 #include "core/atomic_file.h"
-#include "verify/number_text.h"
+#include "verify/report_format.h"
 #include "render/line_plot.h"
 #include "verify/adjustment_campaign.h"
 #include "verify/plant_scene.h"
@@ -88,15 +88,20 @@ void snapshots(Report& rep, AdjustmentPlant& adj, const AdjustmentCase& c, rende
   o.field_label = "Normal displacement";
   o.title = c.set + ": equinox deformation before adjustment";
   renderer.render_to_png(scene_before, o, rep.dir / (stem + "_before.png"));
+  rep.file(stem + "_before.png", c.set + ": equinox deformation before adjustment");
   o.title = c.set + ": after " + std::to_string(c.run.adjustments()) + " " + c.controller + " adjustments (unlimited stroke)";
   renderer.render_to_png(scene_after, o, rep.dir / (stem + "_after.png"));
-  rep.md << "![" << c.set << " before](" << stem << "_before.png) ![" << c.set << " after](" << stem << "_after.png)\n\n";
+  rep.file(stem + "_after.png", c.set + ": after " + std::to_string(c.run.adjustments()) + " " + c.controller +
+                                    " adjustments (unlimited stroke)");
 }
 
 }  // namespace
 
-void adjustment_section(Report& rep, const StructureSpec& spec, TruthPlant& plant, StaticSolver& solver,
-                        render::SnapshotRenderer* renderer) {
+void adjustment_section(Report& rep, ReportContext& ctx) {
+  const StructureSpec& spec = ctx.spec;
+  TruthPlant& plant = ctx.plant;
+  StaticSolver& solver = ctx.solver;
+  render::SnapshotRenderer* renderer = ctx.renderer;
   const auto& model = plant.model();
   if (model.actuators.empty()) return;
   Report::progress("shape adjustment: equinox thermal case, influence of every actuator");
@@ -144,7 +149,7 @@ void adjustment_section(Report& rep, const StructureSpec& spec, TruthPlant& plan
             "actuators' reflector nodes, the controller's accumulated forces are applied as voltages (Eq. 16) and the "
             "equilibrium is solved each step; " << co.loop.max_steps << " adjustments. Panel = every surface node of "
             "the plate(s); LSQ bound = the least-squares optimum over the panel with these actuators (unconstrained "
-            "voltages). Ruze loss at " << number_text(co.loop.ruze_frequency_hz / 1e9) << " GHz in report.json.\n\n"
+            "voltages). Ruze loss at " << report::fmt(co.loop.ruze_frequency_hz / 1e9) << " GHz in report.json.\n\n"
          << "### With the description's stacks (voltage range limits the stroke)\n\n"
          << adjustment_markdown_table(limited) << "\n"
          << "### Stroke limit lifted (what stacks of unlimited stroke would do)\n\n"
@@ -155,26 +160,28 @@ void adjustment_section(Report& rep, const StructureSpec& spec, TruthPlant& plan
     const auto set = adjustment_set(plant_u.model(), c.set);
     const std::string stem = "adjust_" + c.set + "_" + c.controller + "_" + c.model;
     write_file_atomic(rep.dir / (stem + "_nodes.csv"), sensor_history_csv(c, plant_u.model(), set));
+    rep.file(stem + "_nodes.csv", "Figure 7 data: " + c.set + ", " + c.controller + " on the " + c.model +
+                                      " model, unlimited stroke (node displacement [um] and voltage per step)");
   }
   if (!renderer) return;
   const auto& fig = unlimited.front();
   if (!fig.refused) {
     figure7(fig, plant_u.model(), rep.dir / "figure7_nodes.png",
             "Figure 7: " + fig.set + ", LQR, unlimited stroke");
-    rep.md << "![Figure 7](figure7_nodes.png)\n\n";
+    rep.file("figure7_nodes.png", "Figure 7: sensor nodes against the adjustment step, LQR, unlimited stroke");
   }
   if (!limited.empty() && !limited.front().refused) {
     const auto& c = *std::find_if(limited.begin(), limited.end(), [&](const auto& x) { return x.set == paper_plate; });
     figure7(c, model, rep.dir / "figure7_nodes_stacks.png",
             "Figure 7: " + c.set + ", LQR, stacks -20..120 V");
-    rep.md << "![Figure 7 with the stacks' range](figure7_nodes_stacks.png)\n\n";
+    rep.file("figure7_nodes_stacks.png", "Figure 7 with the stacks' -20..120 V range: saturated from the first step");
   }
   std::vector<AdjustmentCase> plate_cases;
   for (const auto& c : unlimited) {
     if (c.set == paper_plate) plate_cases.push_back(c);
   }
   rms_plot(plate_cases, rep.dir / "adjustment_rms.png", paper_plate + ", unlimited stroke (floor 0.01 um)");
-  rep.md << "![RMS against step](adjustment_rms.png)\n\n";
+  rep.file("adjustment_rms.png", "RMS against the adjustment step, every controller and model, with the panel's least-squares bound");
   for (const std::string& set : {paper_plate, std::string("all")}) {
     const auto it = std::find_if(unlimited.begin(), unlimited.end(), [&](const auto& x) {
       return x.set == set && x.controller == "lqr" && x.model == "measured" && !x.refused;
