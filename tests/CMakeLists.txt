@@ -17,6 +17,23 @@ function(rtb_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# rtb_cli_test(name label exit_code regex forbid_regex args...): runs `rtb args...` and checks its exit code and
+# that stdout + stderr match `regex` (and not `forbid_regex`, unless it is empty): tests/lqr/run_cli.cmake.
+# Positional parameters on purpose: a regex with an unbalanced "[" would break CMake's list splitting of ARGN.
+function(rtb_cli_test name label rc regex forbid)
+  if(NOT TARGET rtb)
+    return()
+  endif()
+  set(forbid_arg)
+  if(NOT forbid STREQUAL "")
+    set(forbid_arg "-DFORBID_REGEX=${forbid}")
+  endif()
+  add_test(NAME ${name}
+           COMMAND ${CMAKE_COMMAND} -DRTB=$<TARGET_FILE:rtb> "-DARGS=${ARGN}" -DEXPECT_RC=${rc}
+                   "-DEXPECT_REGEX=${regex}" ${forbid_arg} -P ${PROJECT_SOURCE_DIR}/tests/lqr/run_cli.cmake)
+  set_tests_properties(${name} PROPERTIES LABELS ${label})
+endfunction()
+
 foreach(part core lqr thermal bodies reflector render verify)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})

@@ -7,10 +7,7 @@ rtb_test(lqr_tests LABEL unit
 if(TARGET rtb)
   set(ex ${PROJECT_SOURCE_DIR}/examples/paper_lower_left)
   function(rtb_lqr_cli_test name rc regex)
-    add_test(NAME LqrCli.${name}
-             COMMAND ${CMAKE_COMMAND} -DRTB=$<TARGET_FILE:rtb> "-DARGS=${ARGN}" -DEXPECT_RC=${rc}
-                     "-DEXPECT_REGEX=${regex}" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
-    set_tests_properties(LqrCli.${name} PROPERTIES LABELS unit)
+    rtb_cli_test(LqrCli.${name} unit ${rc} "${regex}" "" ${ARGN})
   endfunction()
   rtb_lqr_cli_test(PaperJson 0 "\"K\": \\[.*20\\.3958618.*\"S\":.*\"closed_loop_eigenvalues\":.*\"residual\""
                    lqr --b ${ex}/Z.csv --q ${ex}/Q.csv --r ${ex}/R.csv --json)

@@ -7,10 +7,7 @@ rtb_test(adjustment_tests LABEL validation SOURCES adjustment_test.cpp LIBS rtb_
 # `rtb adjust` on the command line: exit codes and the issue-6 JSON keys (tests/lqr/run_cli.cmake runs one command).
 if(TARGET rtb)
   function(rtb_adjust_cli_test name rc regex)
-    add_test(NAME AdjustCli.${name}
-             COMMAND ${CMAKE_COMMAND} -DRTB=$<TARGET_FILE:rtb> "-DARGS=${ARGN}" -DEXPECT_RC=${rc}
-                     "-DEXPECT_REGEX=${regex}" -P ${PROJECT_SOURCE_DIR}/tests/lqr/run_cli.cmake)
-    set_tests_properties(AdjustCli.${name} PROPERTIES LABELS validation)
+    rtb_cli_test(AdjustCli.${name} validation ${rc} "${regex}" "" ${ARGN})
   endfunction()
   rtb_adjust_cli_test(UnknownPlateIsExit2 2 "--plate nowhere: the description has no such plate" adjust --plate nowhere)
   rtb_adjust_cli_test(UnknownControllerIsExit2 2 "--controller" adjust --controller pid)
@@ -28,11 +25,7 @@ rtb_test(plate_models_tests LABEL validation SOURCES plate_models_test.cpp LIBS 
 # unknown plate.
 if(TARGET rtb)
   function(rtb_model_cli_test name rc regex)
-    add_test(NAME ModelCli.${name}
-             COMMAND ${CMAKE_COMMAND} -DRTB=$<TARGET_FILE:rtb> "-DARGS=${ARGN}" -DEXPECT_RC=${rc}
-                     "-DEXPECT_REGEX=${regex}" "-DFORBID_REGEX=null"
-                     -P ${PROJECT_SOURCE_DIR}/tests/lqr/run_cli.cmake)
-    set_tests_properties(ModelCli.${name} PROPERTIES LABELS validation)
+    rtb_cli_test(ModelCli.${name} validation ${rc} "${regex}" null ${ARGN})
   endfunction()
   rtb_model_cli_test(ModelJson 0
                      "\"Z\": \\[.*\"condition_number\":.*\"fit_rms_rel\":.*\"method\": \"paper\".*\"modes_used\": \\[.*\"plate\": \"lower_left\""
@@ -62,10 +55,7 @@ if(TARGET rtb)
   set(cli_tmp ${CMAKE_CURRENT_BINARY_DIR}/cli_tmp)
   file(MAKE_DIRECTORY ${cli_tmp})
   function(rtb_verify_cli_test name rc regex)
-    add_test(NAME VerifyCli.${name}
-             COMMAND ${CMAKE_COMMAND} -DRTB=$<TARGET_FILE:rtb> "-DARGS=${ARGN}" -DEXPECT_RC=${rc}
-                     "-DEXPECT_REGEX=${regex}" -P ${PROJECT_SOURCE_DIR}/tests/lqr/run_cli.cmake)
-    set_tests_properties(VerifyCli.${name} PROPERTIES LABELS unit)
+    rtb_cli_test(VerifyCli.${name} unit ${rc} "${regex}" "" ${ARGN})
   endfunction()
   rtb_verify_cli_test(RenderBadWhatIsExit2 2 "--what tree: expected structure, mode, load-case or thermal"
                       render --what tree --out ${cli_tmp}/a.png)
