@@ -142,6 +142,12 @@ void adjustment_section(Report& rep, ReportContext& ctx) {
     Report::progress("shape adjustment, unlimited stroke: " + paper_plate + ", LQR on the " + m + " model");
     unlimited.push_back(campaign_u.run(paper_plate, ControllerKind::lqr, m, co));
   }
+  // LQR on each of the other plates, for the per-plate before/after snapshots.
+  for (const auto& c : limited) {
+    if (c.set == paper_plate || c.set == "all") continue;
+    Report::progress("shape adjustment, unlimited stroke: " + c.set + ", lqr on the measured model");
+    unlimited.push_back(campaign_u.run(c.set, ControllerKind::lqr, "measured", co));
+  }
   for (const auto& c : unlimited) js["unlimited_stroke"].push_back(adjustment_json(c));
 
   rep.md << "## Shape adjustment from the equinox thermal deformation\n\n"
@@ -182,7 +188,9 @@ void adjustment_section(Report& rep, ReportContext& ctx) {
   }
   rms_plot(plate_cases, rep.dir / "adjustment_rms.png", paper_plate + ", unlimited stroke (floor 0.01 um)");
   rep.file("adjustment_rms.png", "RMS against the adjustment step, every controller and model, with the panel's least-squares bound");
-  for (const std::string& set : {paper_plate, std::string("all")}) {
+  std::vector<std::string> snapshot_sets;
+  for (const auto& c : limited) snapshot_sets.push_back(c.set);  // every plate with actuators, then "all"
+  for (const std::string& set : snapshot_sets) {
     const auto it = std::find_if(unlimited.begin(), unlimited.end(), [&](const auto& x) {
       return x.set == set && x.controller == "lqr" && x.model == "measured" && !x.refused;
     });
