@@ -73,9 +73,8 @@ void snapshots(Report& rep, AdjustmentPlant& adj, const AdjustmentCase& c, rende
   const auto& model = adj.model();
   const auto set = adj.set();
   const auto before = adj.equilibrium(Eigen::VectorXd::Zero(Eigen::Index(set.actuators.size())));
-  Eigen::VectorXd tau = Eigen::VectorXd::Zero(Eigen::Index(set.actuators.size()));
   // The final forces: the last step's voltages through Eq. 16.
-  tau = c.run.after().voltages.cwiseQuotient(adj.volts_per_newton());
+  const Eigen::VectorXd tau = c.run.after().voltages.cwiseQuotient(adj.volts_per_newton());
   const auto after = adj.equilibrium(tau);
   auto scene_before = plant_scene(model, before.displacement, set.plates);
   auto scene_after = plant_scene(model, after.displacement, set.plates);

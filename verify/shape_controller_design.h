@@ -26,7 +26,7 @@ std::string controller_key(ControllerKind kind);
 const std::vector<ControllerKind>& all_controller_kinds();
 
 struct ControllerSettings {
-  double lqr_rho = 1e-2;         // one decoupled loop's pole 0.0097: near dead-beat, as the paper's weights
+  double lqr_rho = 1e-2;         // one decoupled loop's pole 0.0098: near dead-beat, as the paper's weights
   lqr::PiTuning pi;              // (a, b) = (0.2, 0.5), lqr/pi_controller.h
   double pi_gain_margin = 2.0;   // detuning margin of the single-loop PI
 };

@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -120,9 +121,12 @@ TEST(AdjustmentLoop, LeastSquaresBoundIsReachedOnTheTruthAndNotBeaten) {
 }
 
 TEST(AdjustmentLoop, StrokeLimitsHoldOnTheTruth) {
-  // The default stacks (-20..120 V) cannot hold the equinox deformation: the unconstrained optimum needs more,
-  // so the loop saturates and every applied voltage stays in the range (to the 1e-12 rounding the plant allows).
+  // The default stacks cannot hold the equinox deformation: the unconstrained optimum needs more voltage than
+  // their range, so the loop saturates and every applied voltage stays in the range (to the 1e-12 rounding the
+  // plant allows, 1e-9 V here).
   auto& r = rig(false);
+  const auto& piezo = r.plant->model().actuators[std::size_t(r.adj->set().actuators.front())].piezo;
+  const double v_min = piezo.voltage_min, v_max = piezo.voltage_max;
   const auto initial = r.adj->apply(Eigen::VectorXd::Zero(8));
   const auto b = least_squares_bound(*r.adj, r.influence, initial);
   ASSERT_FALSE(b.within_voltage_limits);
@@ -133,12 +137,12 @@ TEST(AdjustmentLoop, StrokeLimitsHoldOnTheTruth) {
   const auto run = run_adjustment(*r.adj, *d.controller, o);
   bool any_saturated = false;
   for (const auto& s : run.steps) {
-    EXPECT_GE(s.voltages.minCoeff(), -20.0 - 1e-9);
-    EXPECT_LE(s.voltages.maxCoeff(), 120.0 + 1e-9);
+    EXPECT_GE(s.voltages.minCoeff(), v_min - 1e-9);
+    EXPECT_LE(s.voltages.maxCoeff(), v_max + 1e-9);
     any_saturated = any_saturated || s.saturated;
   }
   EXPECT_TRUE(any_saturated);
-  EXPECT_NEAR(run.after().max_abs_voltage, 120.0, 1e-9);
+  EXPECT_NEAR(run.after().max_abs_voltage, std::max(std::abs(v_min), v_max), 1e-9);
 }
 
 TEST(AdjustmentLoop, NoiseIsDeterministicPerSeed) {
