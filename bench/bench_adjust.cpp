@@ -4,9 +4,9 @@
 #include <benchmark/benchmark.h>
 
 #include "core/spec_json.h"
-#include "verify/adjustment_loop.h"
-#include "verify/shape_controller_design.h"
-#include "verify/thermal_load.h"
+#include "verify/adjustment/adjustment_loop.h"
+#include "verify/adjustment/shape_controller_design.h"
+#include "verify/thermal/thermal_load.h"
 
 namespace {
 

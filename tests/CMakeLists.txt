@@ -14,16 +14,22 @@ function(rtb_test name)
   target_compile_definitions(${name} PRIVATE RTB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   rtb_warnings(${name})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-  gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
+  # Every test is named "<part>.<Suite>.<Test>" (the part is the folder under tests/), so `ctest -R '^bodies\.'`
+  # selects one part.
+  get_filename_component(part ${CMAKE_CURRENT_SOURCE_DIR} NAME)
+  gtest_discover_tests(${name} TEST_PREFIX "${part}." PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 # rtb_cli_test(name label exit_code regex forbid_regex args...): runs `rtb args...` and checks its exit code and
 # that stdout + stderr match `regex` (and not `forbid_regex`, unless it is empty): tests/lqr/run_cli.cmake.
 # Positional parameters on purpose: a regex with an unbalanced "[" would break CMake's list splitting of ARGN.
-function(rtb_cli_test name label rc regex forbid)
+# The test is named "<part>.<name>" like the GoogleTest cases (rtb_test above).
+function(rtb_cli_test short_name label rc regex forbid)
   if(NOT TARGET rtb)
     return()
   endif()
+  get_filename_component(part ${CMAKE_CURRENT_SOURCE_DIR} NAME)
+  set(name ${part}.${short_name})
   set(forbid_arg)
   if(NOT forbid STREQUAL "")
     set(forbid_arg "-DFORBID_REGEX=${forbid}")

@@ -2,17 +2,17 @@
 
 # rtb_thermal_load: the orbital thermal model coupled to the truth plant (thermal load cases, surface error).
 add_library(rtb_thermal_load
-  thermal_load.cpp
-  thermal_reference.cpp
-  surface_error.cpp
-  surface_motion_fit.cpp
-  tributary_area.cpp
+  thermal/thermal_load.cpp
+  thermal/thermal_reference.cpp
+  surface/surface_error.cpp
+  surface/surface_motion_fit.cpp
+  surface/tributary_area.cpp
 )
 target_include_directories(rtb_thermal_load PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rtb_thermal_load PUBLIC rtb_bodies rtb_thermal rtb_core PRIVATE fmt::fmt)
 rtb_warnings(rtb_thermal_load)
 
-# The paper's controller data (examples/paper_lower_left) embedded in the program (verify/paper_data.h).
+# The paper's controller data (examples/paper_lower_left) embedded in the program (verify/paper/paper_data.h).
 set(RTB_PAPER_CPP)
 foreach(pair "Z.csv;paper_table1_z_csv" "Q.csv;paper_lqr_q_csv" "R.csv;paper_lqr_r_csv" "K_table3.csv;paper_table3_k_csv")
   list(GET pair 0 file)
@@ -28,27 +28,27 @@ foreach(pair "Z.csv;paper_table1_z_csv" "Q.csv;paper_lqr_q_csv" "R.csv;paper_lqr
 endforeach()
 
 add_library(rtb_verify
-  main_job.cpp
-  report_plant.cpp
-  report_models.cpp
-  report_deployment.cpp
-  report_plots.cpp
-  deployment_frames.cpp
-  plant_scene.cpp
-  plant_snapshot.cpp
-  paper_data.cpp
-  validation_suite.cpp
-  plate_models.cpp
-  adjustment_plant.cpp
-  adjustment_loop.cpp
-  panel_best_fit.cpp
-  shape_controller_design.cpp
-  adjustment_campaign.cpp
-  report_adjustment.cpp
-  plate_comparison.cpp
-  surface_error_json.cpp
-  paper_calibration.cpp
-  report_calibration.cpp
+  report/main_job.cpp
+  report/report_plant.cpp
+  report/report_models.cpp
+  report/report_deployment.cpp
+  report/report_plots.cpp
+  report/deployment_frames.cpp
+  report/plant_scene.cpp
+  report/plant_snapshot.cpp
+  paper/paper_data.cpp
+  validation/validation_suite.cpp
+  paper/plate_models.cpp
+  adjustment/adjustment_plant.cpp
+  adjustment/adjustment_loop.cpp
+  surface/panel_best_fit.cpp
+  adjustment/shape_controller_design.cpp
+  adjustment/adjustment_campaign.cpp
+  report/report_adjustment.cpp
+  paper/plate_comparison.cpp
+  surface/surface_error_json.cpp
+  paper/paper_calibration.cpp
+  report/report_calibration.cpp
   ${RTB_PAPER_CPP}
 )
 target_include_directories(rtb_verify PUBLIC ${PROJECT_SOURCE_DIR})
@@ -56,18 +56,18 @@ target_link_libraries(rtb_verify PUBLIC rtb_thermal_load rtb_bodies rtb_reflecto
 rtb_warnings(rtb_verify)
 
 add_executable(rtb
-  rtb_main.cpp
-  cli_config.cpp
-  cli_static.cpp
-  cli_run.cpp
-  cli_lqr.cpp
-  cli_modes.cpp
-  cli_thermal.cpp
-  cli_model.cpp
-  cli_deploy.cpp
-  cli_calibrate.cpp
-  cli_adjust.cpp
-  cli_render.cpp
+  cli/rtb_main.cpp
+  cli/cli_config.cpp
+  cli/cli_static.cpp
+  cli/cli_run.cpp
+  cli/cli_lqr.cpp
+  cli/cli_modes.cpp
+  cli/cli_thermal.cpp
+  cli/cli_model.cpp
+  cli/cli_deploy.cpp
+  cli/cli_calibrate.cpp
+  cli/cli_adjust.cpp
+  cli/cli_render.cpp
 )
 target_link_libraries(rtb PRIVATE rtb_verify rtb_thermal_load rtb_bodies rtb_lqr rtb_core CLI11::CLI11)
 rtb_warnings(rtb)

@@ -156,12 +156,12 @@ if(TARGET rtb)
                       static --max-dof 1000)
   rtb_verify_cli_test(CheckDefaultPasses 0 "description is valid" config --check ${PROJECT_SOURCE_DIR}/core/default_antenna.json)
   # One real snapshot (builds the default antenna's plant: a validation-label test, not run under the sanitizers).
-  add_test(NAME VerifyCli.RenderThermalPlatePng
+  add_test(NAME verify.VerifyCli.RenderThermalPlatePng
            COMMAND ${CMAKE_COMMAND} -DRTB=$<TARGET_FILE:rtb>
                    "-DARGS=render;--what;thermal;--plate;lower_left;--camera;top;--out;${cli_tmp}/thermal_ll.png"
                    -DEXPECT_RC=0 "-DEXPECT_REGEX=wrote .*thermal_ll.png \\(deformation scale [0-9]+\\)"
                    -P ${PROJECT_SOURCE_DIR}/tests/lqr/run_cli.cmake)
-  set_tests_properties(VerifyCli.RenderThermalPlatePng PROPERTIES LABELS validation)
+  set_tests_properties(verify.VerifyCli.RenderThermalPlatePng PROPERTIES LABELS validation)
 
   function(rtb_run_folder_test name regex)
     cmake_parse_arguments(F "" "OUT;PARENT;SETUP;ABSENT;KEEP" "" ${ARGN})
@@ -175,11 +175,11 @@ if(TARGET rtb)
     if(F_KEEP)
       list(APPEND extra -DKEEP=${F_KEEP})
     endif()
-    add_test(NAME VerifyCli.${name}
+    add_test(NAME verify.VerifyCli.${name}
              COMMAND ${CMAKE_COMMAND} -DRTB=$<TARGET_FILE:rtb> "-DARGS=run;--no-validation;--out;${F_OUT}"
                      -DEXPECT_RC=2 "-DEXPECT_REGEX=${regex}" -DPARENT=${F_PARENT} -DOUT=${F_OUT} ${extra}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_folder.cmake)
-    set_tests_properties(VerifyCli.${name} PROPERTIES LABELS unit SKIP_REGULAR_EXPRESSION "skipped: running as root")
+    set_tests_properties(verify.VerifyCli.${name} PROPERTIES LABELS unit SKIP_REGULAR_EXPRESSION "skipped: running as root")
   endfunction()
   # A path under a regular file: the folder cannot be created.
   rtb_run_folder_test(RunOutUnderAFileIsExit2 "output folder '.*CMakeLists.txt/report' cannot be made: .*exists and is not a folder"
@@ -201,19 +201,19 @@ if(TARGET rtb)
     else()
       set(sig_rc 130)
     endif()
-    add_test(NAME VerifyCli.RunInterruptedBySIG${sig}LeavesNothing
+    add_test(NAME verify.VerifyCli.RunInterruptedBySIG${sig}LeavesNothing
              COMMAND ${CMAKE_COMMAND} -DRTB=$<TARGET_FILE:rtb> -DPARENT=${cli_tmp} -DSIGNAL=${sig} -DEXPECT_RC=${sig_rc}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_interrupted.cmake)
-    set_tests_properties(VerifyCli.RunInterruptedBySIG${sig}LeavesNothing PROPERTIES LABELS validation TIMEOUT 60)
+    set_tests_properties(verify.VerifyCli.RunInterruptedBySIG${sig}LeavesNothing PROPERTIES LABELS validation TIMEOUT 60)
   endforeach()
   # The main job on the default antenna, twice (the second run replaces the first): every listed file exists,
   # the mode shapes, plots and deployment frames among them (about 55 s of CPU each run on an idle machine:
   # validation label; the timeout leaves room for a loaded 2-core machine running the other tests beside it).
-  add_test(NAME VerifyCli.RunWritesTheReport
+  add_test(NAME verify.VerifyCli.RunWritesTheReport
            COMMAND ${CMAKE_COMMAND} -DRTB=$<TARGET_FILE:rtb> -DOUT=${cli_tmp}/report
                    "-DFILES=structure.png;mode_1.png;mode_2.png;thermal_equinox.png;table2_models.png;z_convergence.png;figure6.png;figure6_trajectories.csv;deployment_sheet.png;deployment.gif;deployment.pvd"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_main_job.cmake)
-  set_tests_properties(VerifyCli.RunWritesTheReport PROPERTIES LABELS validation TIMEOUT 1200)
+  set_tests_properties(verify.VerifyCli.RunWritesTheReport PROPERTIES LABELS validation TIMEOUT 1200)
 endif()
 
 # Surface error as antenna engineers define it: tributary areas, best-fit rigid body of a plate and of the whole

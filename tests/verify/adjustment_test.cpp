@@ -18,13 +18,13 @@
 #include "lqr/least_squares_correction.h"
 #include "lqr/loop_radius.h"
 #include "lqr/lqr_controller.h"
-#include "verify/adjustment_campaign.h"
-#include "verify/adjustment_loop.h"
-#include "verify/paper_data.h"
-#include "verify/ruze_loss.h"
-#include "verify/shape_controller_design.h"
-#include "verify/surface_error.h"
-#include "verify/thermal_load.h"
+#include "verify/adjustment/adjustment_campaign.h"
+#include "verify/adjustment/adjustment_loop.h"
+#include "verify/paper/paper_data.h"
+#include "verify/surface/ruze_loss.h"
+#include "verify/adjustment/shape_controller_design.h"
+#include "verify/surface/surface_error.h"
+#include "verify/thermal/thermal_load.h"
 
 namespace rtb {
 namespace {

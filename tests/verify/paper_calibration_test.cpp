@@ -1,5 +1,5 @@
 // The default antenna against every figure the source paper prints about its lower-left plate
-// (verify/paper_calibration.h, docs/paper-calibration.md). The bounds are the calibration requirement: RTB's
+// (verify/paper/paper_calibration.h, docs/paper-calibration.md). The bounds are the calibration requirement: RTB's
 // truth plant is an independent model of the structure the paper describes in words (its geometry, laminates,
 // truss and stacks are partly unstated), so agreement within a factor 1.5 is what a calibrated model can claim;
 // the adjustment must reach the paper's own figures (84.3 % at the nodes, 54 % over the panel, 5-8 steps) or
@@ -8,7 +8,7 @@
 
 #include "bodies/structure_model.h"
 #include "core/spec_json.h"
-#include "verify/paper_calibration.h"
+#include "verify/paper/paper_calibration.h"
 
 namespace rtb {
 namespace {

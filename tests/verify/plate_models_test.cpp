@@ -16,8 +16,8 @@
 #include "reflector/comparison_metrics.h"
 #include "reflector/forced_cases.h"
 #include "reflector/paper_model.h"
-#include "verify/plate_comparison.h"
-#include "verify/plate_models.h"
+#include "verify/paper/plate_comparison.h"
+#include "verify/paper/plate_models.h"
 
 namespace rtb {
 namespace {

@@ -11,8 +11,8 @@
 
 #include "core/error.h"
 #include "render/png_file.h"
-#include "verify/deployment_frames.h"
-#include "verify/report_plots.h"
+#include "verify/report/deployment_frames.h"
+#include "verify/report/report_plots.h"
 
 namespace rtb {
 namespace {

@@ -1,4 +1,4 @@
-// Surface error as antenna engineers define it (verify/surface_error.h): tributary area weights on a non-uniform
+// Surface error as antenna engineers define it (verify/surface/surface_error.h): tributary area weights on a non-uniform
 // mesh, the best-fit rigid body of a plate and of the whole antenna, the best-fit paraboloid. Prescribed
 // displacement fields on small structures (no solver): every expected value is analytic or follows from the
 // symmetry of the structure, and the round-off tolerances are the double-precision epsilon times the condition
@@ -14,10 +14,10 @@
 #include "bodies/plate_mesher.h"
 #include "core/error.h"
 #include "tests/bodies/test_structures.h"
-#include "verify/panel_best_fit.h"
-#include "verify/surface_error.h"
-#include "verify/surface_motion_fit.h"
-#include "verify/tributary_area.h"
+#include "verify/surface/panel_best_fit.h"
+#include "verify/surface/surface_error.h"
+#include "verify/surface/surface_motion_fit.h"
+#include "verify/surface/tributary_area.h"
 
 namespace rtb {
 namespace {

@@ -1,4 +1,4 @@
-// Truth-plant validation of the thermal coupling (verify/thermal_load.h): temperature fields given as front and
+// Truth-plant validation of the thermal coupling (verify/thermal/thermal_load.h): temperature fields given as front and
 // back face temperatures go through thermal_load_case into the static solver, and the free structures must
 // deform as elasticity says: a uniform soak expands a free plate by alpha dT without bending; a front-minus-
 // back difference dT bends it into a sphere of curvature alpha dT / h (single material) or alpha_f dT / d
@@ -13,8 +13,8 @@
 #include "bodies/static_solver.h"
 #include "core/error.h"
 #include "core/spec_json.h"
-#include "verify/surface_error.h"
-#include "verify/thermal_load.h"
+#include "verify/surface/surface_error.h"
+#include "verify/thermal/thermal_load.h"
 #include "../bodies/test_structures.h"
 
 namespace rtb {

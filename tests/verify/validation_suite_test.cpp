@@ -1,4 +1,4 @@
-// The validation table of the main job's report (verify/validation_suite.h) must hold what it claims: each case
+// The validation table of the main job's report (verify/validation/validation_suite.h) must hold what it claims: each case
 // within the bound it prints. The bounds themselves are derived where the cases are defined (1 % for the
 // 16 x 16 MITC4 plates, second-order convergence measured in tests/bodies/plant_validation_test.cpp; 5 % of the
 // core-shear term; 1e-6 for the cantilever, whose Timoshenko elements are exact for a tip load).
@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "verify/validation_suite.h"
+#include "verify/validation/validation_suite.h"
 
 namespace rtb {
 namespace {

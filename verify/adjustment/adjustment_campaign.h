@@ -1,0 +1,94 @@
+// The shape-adjustment campaign (the paper's Section 4 and Figure 7, on the truth plant) on one description: the base
+// deformation, the truth plant's measured influence of every actuator (measured once, sliced per plate), the
+// approximate models of each plate (verify/paper/plate_models.h, built once per plate on demand), and one closed loop per
+// (actuator set, controller, model). A loop whose spectral radius on the truth is >= 1 is refused unless forced: it
+// would diverge.
+// The whole antenna ("all") uses the measured Z of all actuators, or the per-plate approximate models side by
+// side (block diagonal: the paper models each plate on its own).
+// The paper's experiment (Section 4): nodal actuation (external normal forces at the sensor nodes, the truth's
+// measured Z then the nodal one), its Q and R (ControllerSettings), a design on its printed Table 1 Z
+// (model "table1", um/N converted to m/N here), or its printed Table 3 gain applied as it is (N/um -> N/m here);
+// both only for a set of the paper's 8 actuators.
+#pragma once
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "verify/adjustment/adjustment_loop.h"
+#include "verify/paper/plate_models.h"
+#include "verify/adjustment/shape_controller_design.h"
+
+namespace rtb {
+
+// "paper", "modal", "modal_pair", "modal_residual", "measured" or "table1"; throws ConfigError otherwise.
+void check_model_key(const std::string& key);
+
+struct AdjustmentCaseOptions {
+  AdjustmentOptions loop;
+  ControllerSettings design;
+  bool force = false;             // run a loop that the radius check says diverges
+  int mode_count = 40;            // modes exported for the approximate models
+  ActuatorLoad actuation = ActuatorLoad::Stack;
+  bool table3_gain = false;       // apply the paper's printed K (Table 3) instead of a design (controller lqr)
+};
+
+struct AdjustmentCase {
+  std::string set, controller, model;
+  std::string actuation = "stack", weights = "default", gain = "design";
+  AdjustmentTarget target = AdjustmentTarget::zero;
+  bool refused = false;
+  std::string refusal;            // why it was not run
+  double radius_on_model = 0, radius_on_truth = 0;
+  std::string design_note;
+  AdjustmentRun run;              // empty steps when refused
+  LeastSquaresBound bound;        // over the panel of the set
+};
+
+class AdjustmentCampaign {
+ public:
+  // `base`: the initial deformation load (the equinox thermal case by default, verify/thermal/thermal_load.h).
+  AdjustmentCampaign(TruthPlant& plant, StaticSolver& solver, ModelLoadCase base);
+
+  AdjustmentCase run(const std::string& set, ControllerKind controller, const std::string& model,
+                     const AdjustmentCaseOptions& options);
+
+  // The truth's measured influence of the set (sliced from the whole antenna's, measured on first use) for
+  // stack or nodal actuation.
+  MeasuredInfluence influence(const AdjustmentSet& set, ActuatorLoad actuation = ActuatorLoad::Stack);
+  // Z of `model` for the set's sensors and actuators [m/N]; with nodal actuation "measured" and "modal_residual"
+  // are the nodal ones. "table1" throws ConfigError unless the set has the paper's 8 actuators.
+  Eigen::MatrixXd model_z(const AdjustmentSet& set, const std::string& model, int mode_count,
+                          ActuatorLoad actuation = ActuatorLoad::Stack);
+  const ModelLoadCase& base() const { return base_; }
+
+ private:
+  TruthPlant& plant_;
+  StaticSolver& solver_;
+  ModelLoadCase base_;
+  std::optional<AdjustmentSet> all_;
+  std::map<ActuatorLoad, MeasuredInfluence> all_influence_;
+  std::map<std::string, PlateModels> plate_models_;
+};
+
+// The JSON of one case (`rtb adjust --json`, docs/adjustment.md): {"plate", "controller", "model", "target",
+// "actuation", "weights", "gain",
+// "adjustments", "rms_nodes_before_m", "rms_nodes_after_m", "rms_panel_before_m", "rms_panel_after_m",
+// "rms_panel_best_fit_before_m", "rms_panel_best_fit_after_m", "max_voltage_v", "steps": [{"k", "rms_nodes_m",
+// "rms_panel_m", "rms_panel_best_fit_m", "rms_error_m", "max_voltage_v", "ruze_loss_db", "saturated"}],
+// "spectral_radius_truth",
+// "least_squares_bound"}.
+nlohmann::json adjustment_json(const AdjustmentCase& c);
+
+// Figure 7 as CSV: step k, then the normal displacement [um] of each sensor node (header: actuator names).
+std::string sensor_history_csv(const AdjustmentCase& c, const StructureModel& model, const AdjustmentSet& set);
+// Every panel node per step: node label, x, y [m], then the normal displacement [um] at each step.
+std::string panel_history_csv(const AdjustmentCase& c, const StructureModel& model, const AdjustmentSet& set);
+// One Markdown table row per case: set, controller, model, radius, adjustments, RMS before/after at the nodes and
+// over the panel with reductions, the panel about its best-fit rigid body before and after, max voltage,
+// saturation, least-squares panel bound.
+std::string adjustment_markdown_table(const std::vector<AdjustmentCase>& cases);
+
+}  // namespace rtb

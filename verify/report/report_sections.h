@@ -1,0 +1,48 @@
+// The sections of the main job's report (verify/report/main_job.h), one function each, in report order. Each appends
+// its Markdown to rep.md, its figures to rep.json and writes its files into rep.dir; `ctx.renderer` is null
+// when images are off.
+#pragma once
+#include <memory>
+#include <optional>
+
+#include "bodies/static_solver.h"
+#include "bodies/truth_plant.h"
+#include "render/snapshot_renderer.h"
+#include "verify/paper/plate_models.h"
+#include "verify/report/report.h"
+
+namespace rtb {
+
+struct ReportContext {
+  const StructureSpec& spec;
+  TruthPlant& plant;
+  StaticSolver& solver;
+  render::SnapshotRenderer* renderer = nullptr;
+  // Filled by thermal_section: the vernal-equinox thermal deformation (the starting point of adjustment).
+  std::optional<StaticResult> thermal;
+  // Filled by plate_models_section: the approximate models of the compared plate (lower_left by default).
+  std::optional<PlateModels> plate_models;
+  const StructureModel& model() const { return plant.model(); }
+};
+
+void structure_section(Report& rep, ReportContext& ctx);
+void validation_section(Report& rep);
+// The calibration table against the paper's printed figures on `plate` (verify/paper/paper_calibration.h).
+void calibration_section(Report& rep, ReportContext& ctx, const std::string& plate);
+void static_section(Report& rep, ReportContext& ctx);
+void modes_section(Report& rep, ReportContext& ctx);
+void thermal_section(Report& rep, ReportContext& ctx);
+// The approximate models of `plate` against the truth plant (Table 2 procedure, bar chart of the first forced
+// case, Z error against the number of modes).
+void plate_models_section(Report& rep, ReportContext& ctx, const std::string& plate);
+// The paper's Figure 6 on its own Table 1 data (embedded, verify/paper/paper_data.h).
+void controllers_section(Report& rep, ReportContext& ctx);
+void deployment_section(Report& rep, ReportContext& ctx);
+
+// Shape adjustment (docs/adjustment.md): the equinox thermal deformation adjusted on the truth plant by LQR on every
+// plate and the whole antenna with the description's stacks, then, with the stroke limit lifted, every controller and
+// every approximate model; Figure 7 node curves, the RMS history with the least-squares bound, and the panel before
+// and after adjustment (verify/report/report_adjustment.cpp).
+void adjustment_section(Report& rep, ReportContext& ctx);
+
+}  // namespace rtb
