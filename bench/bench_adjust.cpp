@@ -11,10 +11,11 @@
 namespace {
 
 using namespace rtb;
+using namespace rtb::verify;
 
 struct Rig {
-  TruthPlant plant{build_structure_model(with_unlimited_stroke(default_antenna_spec()))};
-  StaticSolver solver{plant};
+  bodies::TruthPlant plant{bodies::build_structure_model(with_unlimited_stroke(default_antenna_spec()))};
+  bodies::StaticSolver solver{plant};
   AdjustmentPlant adj{solver, plant.model(), adjustment_set(plant.model(), "lower_left"),
                       equinox_load_case(plant.model())};
   MeasuredInfluence influence = adj.measure_influence();
@@ -28,7 +29,7 @@ Rig& rig() {
 void BM_AdjustmentStep(benchmark::State& state) {
   auto& r = rig();
   const Eigen::MatrixXd& Z = r.influence.sensors;
-  auto d = design_shape_controller(ControllerKind::lqr, Z, Z, plant_force_limits(r.adj));
+  auto d = design_shape_controller(ControllerKind::Lqr, Z, Z, plant_force_limits(r.adj));
   auto m = r.adj.apply(Eigen::VectorXd::Zero(8));
   for (auto _ : state) {
     d.controller->step(m.sensors);

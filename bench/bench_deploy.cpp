@@ -9,7 +9,7 @@ namespace {
 
 void BM_DefaultSequence(benchmark::State& state) {
   const auto spec = rtb::default_antenna_spec();
-  const rtb::DeploymentModel model(spec);
+  const rtb::bodies::DeploymentModel model(spec);
   double simulated = 0, wall = 0;
   for (auto _ : state) {
     const auto r = model.run();
@@ -24,7 +24,7 @@ BENCHMARK(BM_DefaultSequence)->Unit(benchmark::kMillisecond);
 
 void BM_BuildModel(benchmark::State& state) {
   const auto spec = rtb::default_antenna_spec();
-  for (auto _ : state) benchmark::DoNotOptimize(rtb::DeploymentModel(spec).stowed_clearance());
+  for (auto _ : state) benchmark::DoNotOptimize(rtb::bodies::DeploymentModel(spec).stowed_clearance());
 }
 BENCHMARK(BM_BuildModel)->Unit(benchmark::kMillisecond);
 

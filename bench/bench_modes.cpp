@@ -11,12 +11,12 @@ namespace {
 using namespace rtb;
 
 void BM_LowestTwentyModes(benchmark::State& state) {
-  TruthPlant plant(build_structure_model(default_antenna_spec()));
-  ModalOptions o;
+  bodies::TruthPlant plant(bodies::build_structure_model(default_antenna_spec()));
+  bodies::ModalOptions o;
   o.count = 20;
   double f1 = 0;
   for (auto _ : state) {
-    const auto modes = analyse_modes(plant, o);
+    const auto modes = bodies::analyse_modes(plant, o);
     f1 = modes.frequencies_hz[0];
     state.counters["assemble_s"] = modes.assemble_seconds;
     state.counters["solve_s"] = modes.solve_seconds;
@@ -27,13 +27,13 @@ void BM_LowestTwentyModes(benchmark::State& state) {
 BENCHMARK(BM_LowestTwentyModes)->Unit(benchmark::kMillisecond);
 
 void BM_ClassifyPlates(benchmark::State& state) {
-  TruthPlant plant(build_structure_model(default_antenna_spec()));
-  ModalOptions o;
+  bodies::TruthPlant plant(bodies::build_structure_model(default_antenna_spec()));
+  bodies::ModalOptions o;
   o.count = 20;
-  const auto modes = analyse_modes(plant, o);
+  const auto modes = bodies::analyse_modes(plant, o);
   for (auto _ : state) {
     for (int k = 0; k < int(plant.model().plate_nodes.size()); ++k) {
-      benchmark::DoNotOptimize(classify_plate_modes(plant.model(), k, modes).size());
+      benchmark::DoNotOptimize(bodies::classify_plate_modes(plant.model(), k, modes).size());
     }
   }
 }

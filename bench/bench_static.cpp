@@ -11,14 +11,14 @@ namespace {
 using namespace rtb;
 
 struct Antenna {
-  StructureModel model = build_structure_model(default_antenna_spec());
-  ModelLoadCase load = build_load_case(model, model.spec.load_cases[0]);  // LL4 at 100 V
+  bodies::StructureModel model = bodies::build_structure_model(default_antenna_spec());
+  bodies::ModelLoadCase load = bodies::build_load_case(model, model.spec.load_cases[0]);  // LL4 at 100 V
 };
 
 void BM_BuildPlant(benchmark::State& state) {
   const Antenna a;
   for (auto _ : state) {
-    TruthPlant plant(a.model);
+    bodies::TruthPlant plant(a.model);
     benchmark::DoNotOptimize(plant.dof());
   }
 }
@@ -26,9 +26,9 @@ BENCHMARK(BM_BuildPlant)->Unit(benchmark::kMillisecond);
 
 void BM_FirstSolve(benchmark::State& state) {
   const Antenna a;
-  TruthPlant plant(a.model);
+  bodies::TruthPlant plant(a.model);
   for (auto _ : state) {
-    StaticSolver solver(plant);
+    bodies::StaticSolver solver(plant);
     benchmark::DoNotOptimize(solver.solve(a.load).iterations);
   }
   state.counters["dof"] = plant.dof();
@@ -37,8 +37,8 @@ BENCHMARK(BM_FirstSolve)->Unit(benchmark::kMillisecond);
 
 void BM_LoadCaseAfterFactorisation(benchmark::State& state) {
   const Antenna a;
-  TruthPlant plant(a.model);
-  StaticSolver solver(plant);
+  bodies::TruthPlant plant(a.model);
+  bodies::StaticSolver solver(plant);
   int iterations = 0;
   for (auto _ : state) iterations = solver.solve(a.load).iterations;
   state.counters["newton_iterations"] = iterations;
@@ -48,8 +48,8 @@ BENCHMARK(BM_LoadCaseAfterFactorisation)->Unit(benchmark::kMillisecond);
 
 void BM_LocalEnergyMinimizer(benchmark::State& state) {
   const Antenna a;
-  TruthPlant plant(a.model);
-  StaticSolver solver(plant);
+  bodies::TruthPlant plant(a.model);
+  bodies::StaticSolver solver(plant);
   const auto newton = solver.solve(a.load);
   const double tol = 1e-3;  // Simbody's tolerance on the generalized-force norm (its default scale)
   double error = -1;

@@ -9,7 +9,7 @@
 #include "bodies/section_checks.h"
 #include "core/error.h"
 
-namespace rtb::fe {
+namespace rtb::bodies {
 namespace {
 
 using detail::require_positive;
@@ -98,4 +98,4 @@ BeamSection box_beam_section(double E, double G, double rho, double alpha, doubl
   return s;
 }
 
-}  // namespace rtb::fe
+}  // namespace rtb::bodies

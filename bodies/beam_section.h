@@ -5,7 +5,7 @@
 // flow, A_s = I^2 / (integral Q(s)^2 / t ds) (gives 0.417 A for a thin square tube, Cowper 1966 at nu = 0).
 #pragma once
 
-namespace rtb::fe {
+namespace rtb::bodies {
 
 // Local axes: x along the beam, y along the element's "up" reference direction, z = x cross y.
 // Iy = integral z^2 dA (bending about y, deflection along z), Iz = integral y^2 dA (deflection along y);
@@ -19,4 +19,4 @@ BeamSection box_beam_section(double E, double G, double rho, double alpha, doubl
 // Solid rectangle, width along local y, height along local z. Throws rtb::ConfigError for non-physical input.
 BeamSection rectangular_beam_section(double E, double G, double rho, double alpha, double width, double height);
 
-}  // namespace rtb::fe
+}  // namespace rtb::bodies

@@ -9,7 +9,7 @@
 #include "bodies/rotation_log.h"
 #include "core/error.h"
 
-namespace rtb::fe {
+namespace rtb::bodies {
 namespace {
 
 using Row12 = Eigen::Matrix<double, 1, 12>;
@@ -125,4 +125,4 @@ ElementResult12 beam_timoshenko_from_displacements(const BeamSection& s, const B
   return out;
 }
 
-}  // namespace rtb::fe
+}  // namespace rtb::bodies

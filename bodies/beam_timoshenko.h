@@ -11,7 +11,7 @@
 
 #include "bodies/beam_section.h"
 
-namespace rtb::fe {
+namespace rtb::bodies {
 
 struct BeamElementInput {
   std::array<Eigen::Vector3d, 2> X, x; std::array<Eigen::Matrix3d, 2> R;
@@ -37,4 +37,4 @@ ElementResult12 beam_timoshenko(const BeamSection& s, const BeamElementInput& in
 ElementResult12 beam_timoshenko_from_displacements(const BeamSection& s, const BeamElementInput& in,
                                                    const std::array<Eigen::Vector3d, 2>& u);
 
-}  // namespace rtb::fe
+}  // namespace rtb::bodies

@@ -17,7 +17,7 @@
 #include "bodies/shell_section.h"
 #include "core/error.h"
 
-namespace rtb {
+namespace rtb::bodies {
 namespace {
 
 struct HingeData {
@@ -64,10 +64,10 @@ Eigen::Matrix3d rotation(const Eigen::Vector3d& axis, double angle) {
 double areal_mass_of(const PlateMaterial& m) {
   const auto& l = m.layer;
   if (m.kind == PlateMaterial::Kind::Sandwich) {
-    return fe::sandwich_shell_section(l.E, l.nu, l.thickness, l.density, l.cte, m.core.G_L, m.core.G_W, m.core.density,
+    return sandwich_shell_section(l.E, l.nu, l.thickness, l.density, l.cte, m.core.G_L, m.core.G_W, m.core.density,
                                       m.core.thickness).areal_mass;
   }
-  return fe::isotropic_shell_section(l.E, l.nu, l.thickness, l.density, l.cte).areal_mass;
+  return isotropic_shell_section(l.E, l.nu, l.thickness, l.density, l.cte).areal_mass;
 }
 
 SimTK::Vec3 vec(const Eigen::Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
@@ -343,6 +343,81 @@ const std::vector<SurfaceMesh>& DeploymentModel::deployed_meshes() const { retur
 double DeploymentModel::stowed_clearance() const { return impl_->gap; }
 int DeploymentModel::hinge_count() const { return static_cast<int>(impl_->hinges.size()); }
 
+namespace {
+
+// The energy balance (kinetic + potential + dissipated + latch losses against the start) and the change of the
+// angular momentum, each relative to its largest value along the run.
+void energy_and_momentum_errors(const std::vector<HingeData>& hinges, DeploymentResult& out) {
+  const size_t nh = hinges.size();
+  const double e0 = out.kinetic[0] + out.potential[0];
+  double escale = std::abs(e0), hscale = out.angular_momentum[0].norm();
+  for (size_t k = 0; k < out.time.size(); ++k) {
+    escale = std::max(escale, out.kinetic[k]);
+    double h = 0;
+    for (size_t i = 0; i < nh; ++i) {
+      const Eigen::Vector3d a = hinges[i].axis;
+      h += a.dot(hinges[i].mass.inertia_about(hinges[i].point) * a) * std::abs(out.hinges[i].rate[k]);
+    }
+    hscale = std::max(hscale, h);
+  }
+  for (size_t k = 0; k < out.time.size(); ++k) {
+    const double bal = out.kinetic[k] + out.potential[k] + out.dissipated[k] + out.latch_loss[k] - e0;
+    out.energy_error_rel = std::max(out.energy_error_rel, std::abs(bal) / std::max(escale, 1e-300));
+    out.momentum_error_rel = std::max(out.momentum_error_rel,
+                                      (out.angular_momentum[k] - out.angular_momentum[0]).norm() / std::max(hscale, 1e-300));
+  }
+}
+
+// Each hinge's lock time, impulse, energy loss and rate at the lock from the latch handlers' log; the largest hinge
+// rate after the last lock when every hinge locked.
+void record_latches(const LatchLog& log, DeploymentResult& out) {
+  const size_t nh = out.hinges.size();
+  double last_lock = -1;
+  bool all_locked = true;
+  for (size_t i = 0; i < nh; ++i) {
+    auto& d = out.hinges[i];
+    d.lock_time = log.time[i];
+    d.latch_impulse = log.impulse[i];
+    d.latch_energy_loss = log.energy_loss[i];
+    d.rate_at_lock = log.rate[i];
+    d.final_angle = d.angle.back();
+    last_lock = std::max(last_lock, d.lock_time);
+    all_locked = all_locked && d.lock_time >= 0;
+  }
+  if (all_locked) {
+    for (size_t k = 0; k < out.time.size(); ++k) {
+      if (out.time[k] <= last_lock) continue;
+      for (const auto& d : out.hinges) out.residual_hinge_rate = std::max(out.residual_hinge_rate, std::abs(d.rate[k]));
+    }
+  }
+}
+
+// Locked-geometry misalignment: worst case of the latch error, offset plus half the play, as the normal
+// displacement of each moving plate's nodes.
+std::vector<PlateMisalignment> latch_misalignments(const SurfaceSpec& surface, const std::vector<HingeData>& hinges,
+                                                   const std::vector<SurfaceMesh>& deployed, const DeploymentResult& out) {
+  std::vector<PlateMisalignment> all;
+  for (size_t i = 0; i < hinges.size(); ++i) {
+    const auto& h = hinges[i];
+    const auto& d = out.hinges[i];
+    PlateMisalignment mis;
+    mis.plate = d.plate;
+    const double err = d.final_angle - d.target_angle;
+    mis.rotation = err + (err < 0 ? -0.5 : 0.5) * h.drive.latch_play;
+    mis.mesh = deployed[h.plate];
+    mis.normal_displacement.resize(mis.mesh.nodes.rows());
+    for (Eigen::Index n = 0; n < mis.mesh.nodes.rows(); ++n) {
+      const Eigen::Vector3d p = mis.mesh.nodes.row(n).transpose();
+      const Eigen::Vector3d u = mis.rotation * h.axis.cross(p - h.point);
+      mis.normal_displacement(n) = u.dot(surface_normal(surface, p.x(), p.y()));
+    }
+    all.push_back(std::move(mis));
+  }
+  return all;
+}
+
+}  // namespace
+
 DeploymentResult DeploymentModel::run(const DeploymentOptions& opt) const {
   const auto& m = *impl_;
   const auto wall0 = std::chrono::steady_clock::now();
@@ -451,64 +526,14 @@ DeploymentResult DeploymentModel::run(const DeploymentOptions& opt) const {
   }
   const SimTK::State& fin = ts.getState();
   out.simulated = fin.getTime();
-  // Energy balance and momentum conservation.
-  const double e0 = out.kinetic[0] + out.potential[0];
-  double escale = std::abs(e0), hscale = out.angular_momentum[0].norm();
-  for (size_t k = 0; k < out.time.size(); ++k) {
-    escale = std::max(escale, out.kinetic[k]);
-    double h = 0;
-    for (size_t i = 0; i < nh; ++i) {
-      const Eigen::Vector3d a = m.hinges[i].axis;
-      h += a.dot(m.hinges[i].mass.inertia_about(m.hinges[i].point) * a) * std::abs(out.hinges[i].rate[k]);
-    }
-    hscale = std::max(hscale, h);
-  }
-  for (size_t k = 0; k < out.time.size(); ++k) {
-    const double bal = out.kinetic[k] + out.potential[k] + out.dissipated[k] + out.latch_loss[k] - e0;
-    out.energy_error_rel = std::max(out.energy_error_rel, std::abs(bal) / std::max(escale, 1e-300));
-    out.momentum_error_rel = std::max(out.momentum_error_rel,
-                                      (out.angular_momentum[k] - out.angular_momentum[0]).norm() / std::max(hscale, 1e-300));
-  }
+  energy_and_momentum_errors(m.hinges, out);
   const SimTK::Rotation dR = ~R0 * bus.getBodyRotation(fin);
   out.bus_attitude_change = std::abs(dR.convertRotationToAngleAxis()[0]);
   out.bus_rate_final = vec(bus.getBodyAngularVelocity(fin));
-  double last_lock = -1;
-  bool all_locked = true;
-  for (size_t i = 0; i < nh; ++i) {
-    auto& d = out.hinges[i];
-    d.lock_time = log.time[i];
-    d.latch_impulse = log.impulse[i];
-    d.latch_energy_loss = log.energy_loss[i];
-    d.rate_at_lock = log.rate[i];
-    d.final_angle = d.angle.back();
-    last_lock = std::max(last_lock, d.lock_time);
-    all_locked = all_locked && d.lock_time >= 0;
-  }
-  if (all_locked) {
-    for (size_t k = 0; k < out.time.size(); ++k) {
-      if (out.time[k] <= last_lock) continue;
-      for (const auto& d : out.hinges) out.residual_hinge_rate = std::max(out.residual_hinge_rate, std::abs(d.rate[k]));
-    }
-  }
-  // Locked-geometry misalignment: worst case of the latch error, offset plus half the play.
-  for (size_t i = 0; i < nh; ++i) {
-    const auto& h = m.hinges[i];
-    const auto& d = out.hinges[i];
-    PlateMisalignment mis;
-    mis.plate = d.plate;
-    const double err = d.final_angle - d.target_angle;
-    mis.rotation = err + (err < 0 ? -0.5 : 0.5) * h.drive.latch_play;
-    mis.mesh = m.deployed[h.plate];
-    mis.normal_displacement.resize(mis.mesh.nodes.rows());
-    for (Eigen::Index n = 0; n < mis.mesh.nodes.rows(); ++n) {
-      const Eigen::Vector3d p = mis.mesh.nodes.row(n).transpose();
-      const Eigen::Vector3d u = mis.rotation * h.axis.cross(p - h.point);
-      mis.normal_displacement(n) = u.dot(surface_normal(m.spec.surface, p.x(), p.y()));
-    }
-    out.misalignment.push_back(std::move(mis));
-  }
+  record_latches(log, out);
+  out.misalignment = latch_misalignments(m.spec.surface, m.hinges, m.deployed, out);
   out.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return out;
 }
 
-}  // namespace rtb
+}  // namespace rtb::bodies

@@ -17,7 +17,7 @@
 #include "core/structure_spec.h"
 #include "core/surface_mesh.h"
 
-namespace rtb {
+namespace rtb::bodies {
 
 struct DeployedHinge {
   std::string name, plate;
@@ -102,4 +102,4 @@ class DeploymentModel {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace rtb
+}  // namespace rtb::bodies

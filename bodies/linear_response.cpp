@@ -3,7 +3,7 @@
 
 #include "core/error.h"
 
-namespace rtb {
+namespace rtb::bodies {
 
 Eigen::VectorXd reference_generalized_force(TruthPlant& plant, const ModelLoadCase& load) {
   plant.reset_configuration();
@@ -24,4 +24,4 @@ LinearResponse linear_response(TruthPlant& plant, const StaticSolver& solver, co
   return r;
 }
 
-}  // namespace rtb
+}  // namespace rtb::bodies

@@ -9,7 +9,7 @@
 
 #include "bodies/static_solver.h"
 
-namespace rtb {
+namespace rtb::bodies {
 
 // Generalized force of `load` at the reference configuration (leaves the plant there, with `load` set).
 // Throws ModelError when the piezo limits would clamp a commanded voltage (the load is then not linear).
@@ -22,4 +22,4 @@ struct LinearResponse {
 };
 LinearResponse linear_response(TruthPlant& plant, const StaticSolver& solver, const ModelLoadCase& load);
 
-}  // namespace rtb
+}  // namespace rtb::bodies

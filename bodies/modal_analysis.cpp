@@ -13,7 +13,7 @@
 #include "bodies/plate_mesher.h"
 #include "core/error.h"
 
-namespace rtb {
+namespace rtb::bodies {
 
 namespace {
 
@@ -158,4 +158,4 @@ Eigen::MatrixXd plate_normal_shapes(const StructureModel& model, int plate, cons
   return w;
 }
 
-}  // namespace rtb
+}  // namespace rtb::bodies

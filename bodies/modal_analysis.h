@@ -12,7 +12,7 @@
 
 #include "bodies/truth_plant.h"
 
-namespace rtb {
+namespace rtb::bodies {
 
 struct ModalOptions {
   int count = 20;               // number of lowest modes wanted, rigid-body modes included
@@ -57,4 +57,4 @@ ModalAnalysis analyse_modes(TruthPlant& plant, const ModalOptions& options = {})
 // translation . surface normal (bodies/plate_mesher.h surface_normal).
 Eigen::MatrixXd plate_normal_shapes(const StructureModel& model, int plate, const ModalAnalysis& modes);
 
-}  // namespace rtb
+}  // namespace rtb::bodies

@@ -9,7 +9,7 @@
 #include "bodies/plate_mesher.h"
 #include "core/error.h"
 
-namespace rtb {
+namespace rtb::bodies {
 
 namespace {
 
@@ -161,4 +161,4 @@ PlateModeSet plate_mode_set(const StructureModel& model, int plate, const ModalA
   return set;
 }
 
-}  // namespace rtb
+}  // namespace rtb::bodies

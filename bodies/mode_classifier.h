@@ -10,7 +10,7 @@
 #include "bodies/modal_analysis.h"
 #include "core/mode_set.h"
 
-namespace rtb {
+namespace rtb::bodies {
 
 // The measures behind one classification (all dimensionless).
 struct PlateModeMeasures {
@@ -43,4 +43,4 @@ std::vector<PlateModeMeasures> classify_plate_modes(const StructureModel& model,
 PlateModeSet plate_mode_set(const StructureModel& model, int plate, const ModalAnalysis& modes,
                             const std::vector<PlateModeMeasures>& classes);
 
-}  // namespace rtb
+}  // namespace rtb::bodies

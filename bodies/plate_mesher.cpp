@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-namespace rtb {
+namespace rtb::bodies {
 
 namespace {
 
@@ -56,4 +56,4 @@ SurfaceMesh mesh_plate(const PlateSpec& p, const SurfaceSpec& s) {
   return m;
 }
 
-}  // namespace rtb
+}  // namespace rtb::bodies

@@ -7,7 +7,7 @@
 #include "core/structure_spec.h"
 #include "core/surface_mesh.h"
 
-namespace rtb {
+namespace rtb::bodies {
 
 // Point of the outline's map at parametric (u, v) in [0, 1]^2: u along edge 0, v along edge 3 (reversed).
 Eigen::Vector2d plate_map(const PlateSpec& plate, double u, double v);
@@ -18,4 +18,4 @@ SurfaceMesh mesh_plate(const PlateSpec& plate, const SurfaceSpec& surface);
 // Unit normal of the surface at (x, y), pointing to +z (towards the focus).
 Eigen::Vector3d surface_normal(const SurfaceSpec& surface, double x, double y);
 
-}  // namespace rtb
+}  // namespace rtb::bodies

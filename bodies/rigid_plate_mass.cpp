@@ -5,7 +5,7 @@
 
 #include "core/error.h"
 
-namespace rtb {
+namespace rtb::bodies {
 
 Eigen::Matrix3d RigidMassProperties::inertia_about(const Eigen::Vector3d& p) const {
   const Eigen::Vector3d r = centre - p;
@@ -54,4 +54,4 @@ RigidMassProperties combine(const RigidMassProperties& a, const RigidMassPropert
   return m;
 }
 
-}  // namespace rtb
+}  // namespace rtb::bodies

@@ -7,7 +7,7 @@
 
 #include "core/surface_mesh.h"
 
-namespace rtb {
+namespace rtb::bodies {
 
 struct RigidMassProperties {
   double mass = 0;                                      // [kg]
@@ -24,4 +24,4 @@ RigidMassProperties rigid_plate_mass(const SurfaceMesh& mesh, double areal_mass,
 // Sum of two bodies' mass properties.
 RigidMassProperties combine(const RigidMassProperties& a, const RigidMassProperties& b);
 
-}  // namespace rtb
+}  // namespace rtb::bodies

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-namespace rtb::fe {
+namespace rtb::bodies {
 
 Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
   Eigen::Matrix3d S;
@@ -29,4 +29,4 @@ Eigen::Matrix3d left_jacobian_inverse(const Eigen::Vector3d& theta) {
   return Eigen::Matrix3d::Identity() - 0.5 * S + c * S * S;
 }
 
-}  // namespace rtb::fe
+}  // namespace rtb::bodies

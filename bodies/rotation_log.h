@@ -6,7 +6,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-namespace rtb::fe {
+namespace rtb::bodies {
 
 // [v]x, so that skew(v) * w == v.cross(w).
 Eigen::Matrix3d skew(const Eigen::Vector3d& v);
@@ -34,4 +34,4 @@ Eigen::Matrix<T, 3, 1> rotation_log_t(const Eigen::Matrix<T, 3, 3>& R) {
 // log(R') = theta + J_l^{-1}(theta) dphi + O(dphi^2). Valid for |theta| < pi.
 Eigen::Matrix3d left_jacobian_inverse(const Eigen::Vector3d& theta);
 
-}  // namespace rtb::fe
+}  // namespace rtb::bodies

@@ -6,7 +6,7 @@
 
 #include "core/error.h"
 
-namespace rtb::fe::detail {
+namespace rtb::bodies::detail {
 
 inline void require_positive(double v, const char* what, const char* fn) {
   if (!(v > 0.0) || !std::isfinite(v))
@@ -14,4 +14,4 @@ inline void require_positive(double v, const char* what, const char* fn) {
                       ")");
 }
 
-}  // namespace rtb::fe::detail
+}  // namespace rtb::bodies::detail

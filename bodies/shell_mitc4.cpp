@@ -10,7 +10,7 @@
 #include "bodies/shell_mitc4_local.h"
 #include "core/error.h"
 
-namespace rtb::fe {
+namespace rtb::bodies {
 namespace {
 
 struct Frame {
@@ -175,4 +175,4 @@ ElementResult24 shell_mitc4_from_displacements(const ShellSection& s, const Shel
   return out;
 }
 
-}  // namespace rtb::fe
+}  // namespace rtb::bodies

@@ -10,7 +10,7 @@
 
 #include "bodies/shell_section.h"
 
-namespace rtb::fe {
+namespace rtb::bodies {
 
 struct ShellElementInput {
   std::array<Eigen::Vector3d, 4> X;   // reference node positions (global), counter-clockwise about the normal
@@ -49,4 +49,4 @@ ElementResult24 shell_mitc4(const ShellSection& s, const ShellElementInput& in);
 ElementResult24 shell_mitc4_from_displacements(const ShellSection& s, const ShellElementInput& in,
                                                const std::array<Eigen::Vector3d, 4>& u);
 
-}  // namespace rtb::fe
+}  // namespace rtb::bodies

@@ -10,7 +10,7 @@
 
 #include "core/error.h"
 
-namespace rtb::fe {
+namespace rtb::bodies {
 namespace {
 
 using Mat24 = Eigen::Matrix<double, 24, 24>;
@@ -213,4 +213,4 @@ LocalShellStrains shell_mitc4_local_strains(const std::array<Eigen::Vector2d, 4>
   return e;
 }
 
-}  // namespace rtb::fe
+}  // namespace rtb::bodies

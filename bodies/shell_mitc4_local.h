@@ -11,7 +11,7 @@
 
 #include "bodies/shell_section.h"
 
-namespace rtb::fe {
+namespace rtb::bodies {
 
 // Potential of the local element: Pi(d) = 1/2 d^T K d - d^T F + c0, per node d = [theta_x, theta_y, theta_z,
 // u, v, w] in the element frame (after condensation of the incompatible modes, whose thermal part gives c0).
@@ -35,4 +35,4 @@ struct LocalShellStrains {
 LocalShellStrains shell_mitc4_local_strains(const std::array<Eigen::Vector2d, 4>& p,
                                             const Eigen::Matrix<double, 24, 1>& d, double xi, double eta);
 
-}  // namespace rtb::fe
+}  // namespace rtb::bodies

@@ -7,7 +7,7 @@
 #include "bodies/section_checks.h"
 #include "core/error.h"
 
-namespace rtb::fe {
+namespace rtb::bodies {
 namespace {
 
 using detail::require_positive;
@@ -85,4 +85,4 @@ ShellSection sandwich_shell_section(double E_face, double nu_face, double t_face
   return s;
 }
 
-}  // namespace rtb::fe
+}  // namespace rtb::bodies

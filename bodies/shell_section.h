@@ -5,7 +5,7 @@
 #pragma once
 #include <Eigen/Core>
 
-namespace rtb::fe {
+namespace rtb::bodies {
 
 struct ShellSection {
   Eigen::Matrix3d A;        // membrane stiffness [N/m], N = A eps (Voigt xx, yy, xy engineering)
@@ -33,4 +33,4 @@ ShellSection isotropic_shell_section(double E, double nu, double h, double rho, 
 ShellSection sandwich_shell_section(double E_face, double nu_face, double t_face, double rho_face, double alpha_face,
                                     double G_core_xz, double G_core_yz, double rho_core, double t_core);
 
-}  // namespace rtb::fe
+}  // namespace rtb::bodies

@@ -11,7 +11,7 @@
 
 #include "core/error.h"
 
-namespace rtb {
+namespace rtb::bodies {
 
 namespace {
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -221,4 +221,4 @@ StaticResult StaticSolver::solve(const ModelLoadCase& load) {
   return r;
 }
 
-}  // namespace rtb
+}  // namespace rtb::bodies

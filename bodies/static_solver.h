@@ -14,7 +14,7 @@
 
 #include "bodies/truth_plant.h"
 
-namespace rtb {
+namespace rtb::bodies {
 
 struct StaticOptions {
   double tolerance = 1e-9;   // relative residual
@@ -62,4 +62,4 @@ class StaticSolver {
 // 'lower_left' (225 nodes) can translate along z"), empty if none; `K` in the plant's generalized speeds.
 std::vector<std::string> find_free_motions(TruthPlant& plant, const Eigen::SparseMatrix<double>& K);
 
-}  // namespace rtb
+}  // namespace rtb::bodies

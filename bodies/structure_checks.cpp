@@ -9,7 +9,7 @@
 
 #include "core/error.h"
 
-namespace rtb {
+namespace rtb::bodies {
 
 namespace {
 
@@ -165,4 +165,4 @@ void check_structure_model(const StructureModel& m) {
   }
 }
 
-}  // namespace rtb
+}  // namespace rtb::bodies

@@ -8,7 +8,7 @@
 #include "bodies/structure_model.h"
 #include "core/structure_spec.h"
 
-namespace rtb {
+namespace rtb::bodies {
 
 // Largest |coordinate| accepted anywhere in a description [m]: 200 times the 5 m antenna, far beyond any
 // deployable reflector, and small enough that squares and paraboloid heights stay finite and well conditioned.
@@ -32,4 +32,4 @@ long long estimated_dof(const StructureSpec& spec);
 void check_structure_spec(const StructureSpec& spec);
 void check_structure_model(const StructureModel& model);
 
-}  // namespace rtb
+}  // namespace rtb::bodies

@@ -10,7 +10,7 @@
 #include "bodies/plate_mesher.h"
 #include "core/error.h"
 
-namespace rtb {
+namespace rtb::bodies {
 
 int StructureModel::plate_index(const std::string& name) const {
   for (std::size_t i = 0; i < spec.plates.size(); ++i) {
@@ -80,21 +80,21 @@ int StructureModel::free_node_count() const {
 
 namespace {
 
-fe::ShellSection make_shell_section(const PlateMaterial& m) {
+ShellSection make_shell_section(const PlateMaterial& m) {
   if (m.kind == PlateMaterial::Kind::Sandwich) {
-    return fe::sandwich_shell_section(m.layer.E, m.layer.nu, m.layer.thickness, m.layer.density, m.layer.cte, m.core.G_L,
+    return sandwich_shell_section(m.layer.E, m.layer.nu, m.layer.thickness, m.layer.density, m.layer.cte, m.core.G_L,
                                       m.core.G_W, m.core.density, m.core.thickness);
   }
-  return fe::isotropic_shell_section(m.layer.E, m.layer.nu, m.layer.thickness, m.layer.density, m.layer.cte);
+  return isotropic_shell_section(m.layer.E, m.layer.nu, m.layer.thickness, m.layer.density, m.layer.cte);
 }
 
 // The description's height is measured along the beam's up direction, which is the element's local y axis
 // (bodies/beam_section.h: its "width" is along local y).
-fe::BeamSection make_beam_section(const BeamMaterial& m) {
+BeamSection make_beam_section(const BeamMaterial& m) {
   if (m.section == BeamMaterial::Section::Box) {
-    return fe::box_beam_section(m.E, m.G, m.density, m.cte, m.height, m.width, m.wall);
+    return box_beam_section(m.E, m.G, m.density, m.cte, m.height, m.width, m.wall);
   }
-  return fe::rectangular_beam_section(m.E, m.G, m.density, m.cte, m.height, m.width);
+  return rectangular_beam_section(m.E, m.G, m.density, m.cte, m.height, m.width);
 }
 
 // Nodes along edge e of a (nu+1) x (nv+1) structured plate mesh.
@@ -398,4 +398,4 @@ ModelLoadCase build_load_case(const StructureModel& m, const LoadCase& lc) {
   return out;
 }
 
-}  // namespace rtb
+}  // namespace rtb::bodies

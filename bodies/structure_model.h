@@ -14,7 +14,7 @@
 #include "core/structure_spec.h"
 #include "core/surface_mesh.h"
 
-namespace rtb {
+namespace rtb::bodies {
 
 struct ModelNode {
   enum class Kind { Plate, Truss, Beam } kind = Kind::Plate;
@@ -83,9 +83,9 @@ struct StructureModel {
   StructureSpec spec;
   std::vector<ModelNode> nodes;
   std::vector<ModelShell> shells;
-  std::vector<fe::ShellSection> shell_sections;  // one per plate
+  std::vector<ShellSection> shell_sections;  // one per plate
   std::vector<ModelBeam> beams;
-  std::vector<fe::BeamSection> beam_sections;
+  std::vector<BeamSection> beam_sections;
   std::vector<std::string> beam_section_names;
   std::vector<ModelActuator> actuators;
   std::vector<ModelMount> mounts;
@@ -113,4 +113,4 @@ Eigen::VectorXd bias_voltages(const StructureModel& model);
 // Reduces a load case to nodal loads, temperatures and voltages (absolute; unnamed actuators at their bias).
 ModelLoadCase build_load_case(const StructureModel& model, const LoadCase& lc);
 
-}  // namespace rtb
+}  // namespace rtb::bodies

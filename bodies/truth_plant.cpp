@@ -13,7 +13,7 @@
 #include "core/error.h"
 #include "core/piezo_stack.h"
 
-namespace rtb {
+namespace rtb::bodies {
 
 namespace {
 
@@ -141,7 +141,7 @@ struct TruthPlant::Impl {
     for (const auto& sh : model.shells) {
       // Element coordinates relative to its first node (elements are translation invariant) and the node
       // displacements given separately: round-off then scales with the element size and |u|.
-      fe::ShellElementInput in;
+      ShellElementInput in;
       std::array<Eigen::Vector3d, 4> ue;
       for (int a = 0; a < 4; ++a) {
         const int n = sh.nodes[a];
@@ -151,13 +151,13 @@ struct TruthPlant::Impl {
         in.dT_mean[a] = load.node_dT_mean.size() ? load.node_dT_mean[n] : 0.0;
         in.dT_diff[a] = load.node_dT_diff.size() ? load.node_dT_diff[n] : 0.0;
       }
-      const auto r = fe::shell_mitc4_from_displacements(model.shell_sections[sh.plate], in, ue);
+      const auto r = shell_mitc4_from_displacements(model.shell_sections[sh.plate], in, ue);
       energy += r.energy;
       for (int a = 0; a < 4; ++a) add(sh.nodes[a], -r.f.segment<3>(6 * a), -r.f.segment<3>(6 * a + 3));
     }
     for (std::size_t e = 0; e < model.beams.size(); ++e) {
       const auto& b = model.beams[e];
-      fe::BeamElementInput in;
+      BeamElementInput in;
       std::array<Eigen::Vector3d, 2> ue;
       for (int a = 0; a < 2; ++a) {
         in.X[a] = X(b.nodes[a]) - X(b.nodes[0]);
@@ -166,7 +166,7 @@ struct TruthPlant::Impl {
       }
       in.up = b.up;
       in.dT = load.beam_dT.size() ? load.beam_dT[int(e)] : 0.0;
-      const auto r = fe::beam_timoshenko_from_displacements(model.beam_sections[b.section], in, ue);
+      const auto r = beam_timoshenko_from_displacements(model.beam_sections[b.section], in, ue);
       energy += r.energy;
       for (int a = 0; a < 2; ++a) add(b.nodes[a], -r.f.segment<3>(6 * a), -r.f.segment<3>(6 * a + 3));
     }
@@ -441,22 +441,22 @@ Eigen::SparseMatrix<double> TruthPlant::tangent_stiffness() {
     }
   };
   for (const auto& sh : I.model.shells) {
-    fe::ShellElementInput in;
+    ShellElementInput in;
     for (int a = 0; a < 4; ++a) {
       in.X[a] = in.x[a] = I.model.nodes[sh.nodes[a]].position;
       in.R[a].setIdentity();
     }
-    const auto r = fe::shell_mitc4(I.model.shell_sections[sh.plate], in);
+    const auto r = shell_mitc4(I.model.shell_sections[sh.plate], in);
     scatter(sh.nodes.data(), 4, r.K);
   }
   for (const auto& b : I.model.beams) {
-    fe::BeamElementInput in;
+    BeamElementInput in;
     for (int a = 0; a < 2; ++a) {
       in.X[a] = in.x[a] = I.model.nodes[b.nodes[a]].position;
       in.R[a].setIdentity();
     }
     in.up = b.up;
-    const auto r = fe::beam_timoshenko(I.model.beam_sections[b.section], in);
+    const auto r = beam_timoshenko(I.model.beam_sections[b.section], in);
     scatter(b.nodes.data(), 2, r.K);
   }
   for (const auto& act : I.model.actuators) {
@@ -598,4 +598,4 @@ Eigen::VectorXd TruthPlant::actuator_elongations() {
   return e;
 }
 
-}  // namespace rtb
+}  // namespace rtb::bodies

@@ -12,7 +12,7 @@
 
 #include "bodies/structure_model.h"
 
-namespace rtb {
+namespace rtb::bodies {
 
 // What the piezo limits did to a load case's commanded voltages.
 struct VoltageClamp {
@@ -85,4 +85,4 @@ class TruthPlant {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace rtb
+}  // namespace rtb::bodies

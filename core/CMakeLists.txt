@@ -16,6 +16,7 @@ add_library(rtb_core
   mode_set_io.cpp
   json_reader.cpp
   json_text.cpp
+  number_format.cpp
   spec_json.cpp
   thermal_spec_json.cpp
   deployment_spec_json.cpp

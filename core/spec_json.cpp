@@ -204,16 +204,46 @@ void check_plate(const PlateSpec& p, const JsonObject& o) {
   }
 }
 
-}  // namespace
+// The description's sections, read in order into one StructureSpec: each section may refer to the names of
+// the sections before it (a member to its truss nodes, an actuator to its plate, truss node and stack).
+class SpecReader {
+ public:
+  explicit SpecReader(const nlohmann::json& doc) : root(doc, "") {}
 
-StructureSpec parse_structure_spec(const std::string& json_text, const std::string& origin) {
-  const nlohmann::json doc = parse_json_text(json_text, origin);
-  try {
-    const JsonObject root(doc, "");
+  StructureSpec read() {
+    read_header();
+    read_surface();
+    read_named_objects("plate_materials", read_plate_material, s.plate_materials);
+    read_named_objects("beam_materials", read_beam_material, s.beam_materials);
+    read_named_objects("piezo_stacks", read_piezo, s.piezos);
+    for (const auto& o : root.array_of_objects("plates")) s.plates.push_back(read_plate(o));
+    for (const auto& o : root.array_of_objects("supports")) s.supports.push_back(read_support(o));
+    if (root.has("truss")) read_truss(root.object("truss"));
+    for (const auto& o : root.array_of_objects("beams")) s.beams.push_back(read_beam(o));
+    for (const auto& o : root.array_of_objects("mounts")) {
+      s.mounts.push_back(read_mount(o, s, names));
+      unique(o, "mount", s.mounts.back().name);
+    }
+    for (const auto& o : root.array_of_objects("actuators")) s.actuators.push_back(read_actuator(o));
+    for (const auto& o : root.array_of_objects("hinges")) s.hinges.push_back(read_hinge(o));
+    for (const auto& o : root.array_of_objects("probes")) s.probes.push_back(read_probe(o));
+    for (const auto& o : root.array_of_objects("load_cases")) s.load_cases.push_back(read_load_case(o));
+    if (s.plates.empty() && s.beams.empty() && s.truss_members.empty()) {
+      throw ConfigError("the description has no plates, beams or truss members: nothing to build");
+    }
+    if (root.has("deployment")) s.deployment = parse_deployment_spec(root.object("deployment"), s);
+    return std::move(s);
+  }
+
+ private:
+  const JsonObject root;
+  StructureSpec s;
+  std::set<std::string> names;  // "kind:name" of every named item read so far
+
+  void read_header() {
     root.allow_only({"name", "description", "reference_temperature_K", "surface", "plate_materials", "beam_materials",
                      "piezo_stacks", "plates", "supports", "mounts", "truss", "beams", "actuators", "hinges", "probes",
                      "load_cases", "thermal", "deployment", "max_dof", "allow_shared_actuator_nodes", "$comment"});
-    StructureSpec s;
     s.name = root.string("name");
     s.description = root.string("description", "");
     s.reference_temperature = root.number("reference_temperature_K", 293.15);
@@ -221,258 +251,255 @@ StructureSpec parse_structure_spec(const std::string& json_text, const std::stri
     if (root.has("max_dof")) s.max_dof = json_integer(root.raw("max_dof"), "max_dof", 1, 1000000000);
     s.allow_shared_actuator_nodes = root.boolean("allow_shared_actuator_nodes", false);
     if (root.has("thermal")) s.thermal = parse_thermal_spec(root.object("thermal"));
+  }
 
-    if (root.has("surface")) {
-      const auto o = root.object("surface");
-      const auto type = o.string("type");
-      if (type == "paraboloid") {
-        o.allow_only({"type", "focal_length_m"});
-        s.surface.focal_length = o.positive("focal_length_m");
-      } else if (type == "flat") {
-        o.allow_only({"type"});
-      } else {
-        o.fail("type", "expected \"paraboloid\" or \"flat\", found \"" + type + "\"");
+  void read_surface() {
+    if (!root.has("surface")) return;
+    const auto o = root.object("surface");
+    const auto type = o.string("type");
+    if (type == "paraboloid") {
+      o.allow_only({"type", "focal_length_m"});
+      s.surface.focal_length = o.positive("focal_length_m");
+    } else if (type == "flat") {
+      o.allow_only({"type"});
+    } else {
+      o.fail("type", "expected \"paraboloid\" or \"flat\", found \"" + type + "\"");
+    }
+  }
+
+  template <class Reader, class Map>
+  void read_named_objects(const char* key, Reader&& reader, Map& out) {
+    if (!root.has(key)) return;
+    const auto o = root.object(key);
+    for (const auto& item : root.raw(key).items()) {
+      out[item.key()] = reader(JsonObject(item.value(), o.key_path(item.key())));
+    }
+  }
+
+  void unique(const JsonObject& o, const std::string& kind, const std::string& name) {
+    if (name.empty()) o.fail("name", "must not be empty");
+    if (!names.insert(kind + ":" + name).second) o.fail("name", "duplicate " + kind + " name '" + name + "'");
+  }
+
+  void check_plate_ref(const JsonObject& o, const std::string& plate) const {
+    if (!s.find_plate(plate)) o.fail("plate", "no plate named '" + plate + "'");
+  }
+
+  // Where a probe or point force acts: exactly one of a plate point (plate + at_m), a truss node or a beam's end.
+  void read_target(const JsonObject& o, const std::string& key, const std::string& what,
+                   std::optional<PlatePoint>& point, std::string& truss_node, std::string& beam) const {
+    const int kinds = int(o.has("plate")) + int(o.has("truss_node")) + int(o.has("beam"));
+    if (kinds != 1) o.fail(key, what + " names exactly one of plate (with at_m), truss_node or beam");
+    if (o.has("plate")) {
+      point = read_plate_point(o);
+      check_plate_ref(o, point->plate);
+    } else if (o.has("truss_node")) {
+      truss_node = o.string("truss_node");
+      if (!names.count("truss node:" + truss_node)) o.fail("truss_node", "no truss node named '" + truss_node + "'");
+    } else {
+      beam = o.string("beam");
+      if (!names.count("beam:" + beam)) o.fail("beam", "no beam named '" + beam + "'");
+    }
+  }
+
+  PlateSpec read_plate(const JsonObject& o) {
+    o.allow_only({"name", "material", "corners_m", "arc_edges", "edges", "divisions"});
+    PlateSpec p;
+    p.name = o.string("name");
+    unique(o, "plate", p.name);
+    p.material = o.string("material");
+    if (!s.plate_materials.count(p.material)) o.fail("material", "no plate material named '" + p.material + "'");
+    const auto& c = o.raw("corners_m");
+    if (!c.is_array() || c.size() != 4) o.fail("corners_m", "expected four [x, y] corners");
+    for (int i = 0; i < 4; ++i) p.corners[i] = json_vec2(c[i], o.key_path("corners_m") + "[" + std::to_string(i) + "]");
+    if (o.has("arc_edges")) {
+      const auto& a = o.raw("arc_edges");
+      if (!a.is_array() || a.size() != 4) o.fail("arc_edges", "expected four booleans (one per edge)");
+      for (int i = 0; i < 4; ++i) {
+        if (!a[i].is_boolean()) o.fail("arc_edges", "expected four booleans (one per edge)");
+        p.arc_edges[i] = a[i].get<bool>();
       }
     }
-
-    auto read_named_objects = [&](const char* key, auto&& reader, auto& out) {
-      if (!root.has(key)) return;
-      const auto o = root.object(key);
-      for (const auto& item : root.raw(key).items()) {
-        out[item.key()] = reader(JsonObject(item.value(), o.key_path(item.key())));
-      }
-    };
-    read_named_objects("plate_materials", read_plate_material, s.plate_materials);
-    read_named_objects("beam_materials", read_beam_material, s.beam_materials);
-    read_named_objects("piezo_stacks", read_piezo, s.piezos);
-
-    std::set<std::string> names;
-    auto unique = [&](const JsonObject& o, const std::string& kind, const std::string& name) {
-      if (name.empty()) o.fail("name", "must not be empty");
-      if (!names.insert(kind + ":" + name).second) o.fail("name", "duplicate " + kind + " name '" + name + "'");
-    };
-
-    for (const auto& o : root.array_of_objects("plates")) {
-      o.allow_only({"name", "material", "corners_m", "arc_edges", "edges", "divisions"});
-      PlateSpec p;
-      p.name = o.string("name");
-      unique(o, "plate", p.name);
-      p.material = o.string("material");
-      if (!s.plate_materials.count(p.material)) o.fail("material", "no plate material named '" + p.material + "'");
-      const auto& c = o.raw("corners_m");
-      if (!c.is_array() || c.size() != 4) o.fail("corners_m", "expected four [x, y] corners");
-      for (int i = 0; i < 4; ++i) p.corners[i] = json_vec2(c[i], o.key_path("corners_m") + "[" + std::to_string(i) + "]");
-      if (o.has("arc_edges")) {
-        const auto& a = o.raw("arc_edges");
-        if (!a.is_array() || a.size() != 4) o.fail("arc_edges", "expected four booleans (one per edge)");
-        for (int i = 0; i < 4; ++i) {
-          if (!a[i].is_boolean()) o.fail("arc_edges", "expected four booleans (one per edge)");
-          p.arc_edges[i] = a[i].get<bool>();
-        }
-      }
-      if (o.has("edges")) {
-        const auto& e = o.raw("edges");
-        if (!e.is_array() || e.size() != 4) o.fail("edges", "expected four edge conditions (one per edge)");
-        for (int i = 0; i < 4; ++i) p.edges[i] = read_edge(e[i], o.key_path("edges") + "[" + std::to_string(i) + "]");
-      }
-      const auto& d = o.raw("divisions");
-      if (!d.is_array() || d.size() != 2) {
-        o.fail("divisions", "expected two integers in 1..400 (elements along edge 0 and edge 3)");
-      }
-      p.divisions_u = static_cast<int>(json_integer(d[0], o.key_path("divisions") + "[0]", 1, 400));
-      p.divisions_v = static_cast<int>(json_integer(d[1], o.key_path("divisions") + "[1]", 1, 400));
-      check_plate(p, o);
-      s.plates.push_back(p);
+    if (o.has("edges")) {
+      const auto& e = o.raw("edges");
+      if (!e.is_array() || e.size() != 4) o.fail("edges", "expected four edge conditions (one per edge)");
+      for (int i = 0; i < 4; ++i) p.edges[i] = read_edge(e[i], o.key_path("edges") + "[" + std::to_string(i) + "]");
     }
+    const auto& d = o.raw("divisions");
+    if (!d.is_array() || d.size() != 2) {
+      o.fail("divisions", "expected two integers in 1..400 (elements along edge 0 and edge 3)");
+    }
+    p.divisions_u = static_cast<int>(json_integer(d[0], o.key_path("divisions") + "[0]", 1, 400));
+    p.divisions_v = static_cast<int>(json_integer(d[1], o.key_path("divisions") + "[1]", 1, 400));
+    check_plate(p, o);
+    return p;
+  }
 
-    auto check_plate_ref = [&](const JsonObject& o, const std::string& plate) {
-      if (!s.find_plate(plate)) o.fail("plate", "no plate named '" + plate + "'");
-    };
-    // Where a probe or point force acts: exactly one of a plate point (plate + at_m), a truss node or a beam's end.
-    auto read_target = [&](const JsonObject& o, const std::string& key, const std::string& what,
-                           std::optional<PlatePoint>& point, std::string& truss_node, std::string& beam) {
-      const int kinds = int(o.has("plate")) + int(o.has("truss_node")) + int(o.has("beam"));
-      if (kinds != 1) o.fail(key, what + " names exactly one of plate (with at_m), truss_node or beam");
-      if (o.has("plate")) {
-        point = read_plate_point(o);
-        check_plate_ref(o, point->plate);
-      } else if (o.has("truss_node")) {
-        truss_node = o.string("truss_node");
-        if (!names.count("truss node:" + truss_node)) o.fail("truss_node", "no truss node named '" + truss_node + "'");
-      } else {
-        beam = o.string("beam");
-        if (!names.count("beam:" + beam)) o.fail("beam", "no beam named '" + beam + "'");
+  SupportSpec read_support(const JsonObject& o) {
+    o.allow_only({"name", "plate", "at_m", "radius_m", "fix"});
+    SupportSpec sp;
+    sp.name = o.string("name");
+    unique(o, "support", sp.name);
+    sp.point = read_plate_point(o);
+    check_plate_ref(o, sp.point.plate);
+    sp.radius = o.non_negative("radius_m", 0.0);
+    sp.fix = read_fixity(o, "fix");
+    if (!sp.fix.any()) o.fail("fix", "a support must hold at least one motion");
+    return sp;
+  }
+
+  void read_truss(const JsonObject& t) {
+    t.allow_only({"nodes", "members"});
+    for (const auto& o : t.array_of_objects("nodes")) {
+      o.allow_only({"name", "position_m", "fix"});
+      TrussNodeSpec n;
+      n.name = o.string("name");
+      unique(o, "truss node", n.name);
+      n.position = o.vec3("position_m");
+      n.fix = read_fixity(o, "fix");
+      s.truss_nodes.push_back(n);
+    }
+    for (const auto& o : t.array_of_objects("members")) {
+      o.allow_only({"name", "from", "to", "material", "elements"});
+      TrussMemberSpec m;
+      m.name = o.string("name", "");
+      m.from = o.string("from");
+      m.to = o.string("to");
+      if (m.name.empty()) m.name = m.from + "-" + m.to;
+      unique(o, "truss member", m.name);
+      m.material = o.string("material");
+      m.elements = o.integer("elements", 1, 1);
+      if (!s.beam_materials.count(m.material)) o.fail("material", "no beam material named '" + m.material + "'");
+      if (!names.count("truss node:" + m.from)) o.fail("from", "no truss node named '" + m.from + "'");
+      if (!names.count("truss node:" + m.to)) o.fail("to", "no truss node named '" + m.to + "'");
+      if (m.from == m.to) o.fail("to", "a member needs two different nodes");
+      s.truss_members.push_back(m);
+    }
+  }
+
+  BeamSpec read_beam(const JsonObject& o) {
+    o.allow_only({"name", "start_m", "end_m", "up", "material", "elements", "start_fix", "end_fix"});
+    BeamSpec b;
+    b.name = o.string("name");
+    unique(o, "beam", b.name);
+    b.start = o.vec3("start_m");
+    b.end = o.vec3("end_m");
+    if ((b.end - b.start).norm() <= 0) o.fail("end_m", "a beam needs a positive length");
+    b.up = o.optional_vec3("up").value_or(Eigen::Vector3d::UnitZ());
+    const Eigen::Vector3d axis = (b.end - b.start).normalized();
+    // The same 1e-3 (sine of the angle) below which the model replaces a truss member's default up vector.
+    if (b.up.norm() == 0 || axis.cross(b.up.normalized()).norm() < 1e-3) {
+      o.fail("up", "must not be parallel to the beam axis (angle at least 1 mrad)");
+    }
+    b.material = o.string("material");
+    if (!s.beam_materials.count(b.material)) o.fail("material", "no beam material named '" + b.material + "'");
+    b.elements = o.integer("elements", 1, 1);
+    b.start_fix = read_fixity(o, "start_fix");
+    b.end_fix = read_fixity(o, "end_fix");
+    return b;
+  }
+
+  ActuatorSpec read_actuator(const JsonObject& o) {
+    o.allow_only({"name", "plate", "at_m", "truss_node", "piezo"});
+    ActuatorSpec a;
+    a.name = o.string("name");
+    unique(o, "actuator", a.name);
+    a.point = read_plate_point(o);
+    check_plate_ref(o, a.point.plate);
+    a.truss_node = o.string("truss_node");
+    if (!names.count("truss node:" + a.truss_node)) o.fail("truss_node", "no truss node named '" + a.truss_node + "'");
+    a.piezo = o.string("piezo");
+    if (!s.piezos.count(a.piezo)) o.fail("piezo", "no piezo stack named '" + a.piezo + "'");
+    return a;
+  }
+
+  HingeSpec read_hinge(const JsonObject& o) {
+    o.allow_only({"name", "fixed_plate", "moving_plate", "line_m", "deployed_angle_rad"});
+    HingeSpec h;
+    h.name = o.string("name");
+    unique(o, "hinge", h.name);
+    h.fixed_plate = o.string("fixed_plate");
+    h.moving_plate = o.string("moving_plate");
+    if (!s.find_plate(h.fixed_plate)) o.fail("fixed_plate", "no plate named '" + h.fixed_plate + "'");
+    if (!s.find_plate(h.moving_plate)) o.fail("moving_plate", "no plate named '" + h.moving_plate + "'");
+    const auto& l = o.raw("line_m");
+    if (!l.is_array() || l.size() != 2) o.fail("line_m", "expected two [x, y] points");
+    h.line[0] = json_vec2(l[0], o.key_path("line_m") + "[0]");
+    h.line[1] = json_vec2(l[1], o.key_path("line_m") + "[1]");
+    if ((h.line[1] - h.line[0]).norm() <= 0) o.fail("line_m", "the two points must differ");
+    h.deployed_angle = o.number("deployed_angle_rad", M_PI);
+    return h;
+  }
+
+  ProbeSpec read_probe(const JsonObject& o) {
+    o.allow_only({"name", "plate", "at_m", "truss_node", "beam"});
+    ProbeSpec p;
+    p.name = o.string("name");
+    unique(o, "probe", p.name);
+    read_target(o, "name", "a probe", p.point, p.truss_node, p.beam);
+    return p;
+  }
+
+  LoadCase read_load_case(const JsonObject& o) {
+    o.allow_only({"name", "actuator_voltages_V", "actuator_forces_N", "point_forces", "pressures", "temperatures",
+                  "truss_soak_K"});
+    LoadCase lc;
+    lc.name = o.string("name");
+    unique(o, "load case", lc.name);
+    for (const char* key : {"actuator_voltages_V", "actuator_forces_N"}) {
+      if (!o.has(key)) continue;
+      const auto m = o.object(key);
+      for (const auto& item : o.raw(key).items()) {
+        if (!names.count("actuator:" + item.key())) m.fail(item.key(), "no actuator named '" + item.key() + "'");
+        const double v = json_number(item.value(), m.key_path(item.key()));
+        (std::string(key) == "actuator_voltages_V" ? lc.actuator_voltages : lc.actuator_forces)[item.key()] = v;
       }
-    };
-
-    for (const auto& o : root.array_of_objects("supports")) {
-      o.allow_only({"name", "plate", "at_m", "radius_m", "fix"});
-      SupportSpec sp;
-      sp.name = o.string("name");
-      unique(o, "support", sp.name);
-      sp.point = read_plate_point(o);
-      check_plate_ref(o, sp.point.plate);
-      sp.radius = o.non_negative("radius_m", 0.0);
-      sp.fix = read_fixity(o, "fix");
-      if (!sp.fix.any()) o.fail("fix", "a support must hold at least one motion");
-      s.supports.push_back(sp);
     }
-
-    if (root.has("truss")) {
-      const auto t = root.object("truss");
-      t.allow_only({"nodes", "members"});
-      for (const auto& o : t.array_of_objects("nodes")) {
-        o.allow_only({"name", "position_m", "fix"});
-        TrussNodeSpec n;
-        n.name = o.string("name");
-        unique(o, "truss node", n.name);
-        n.position = o.vec3("position_m");
-        n.fix = read_fixity(o, "fix");
-        s.truss_nodes.push_back(n);
+    for (const auto& f : o.array_of_objects("point_forces")) {
+      f.allow_only({"plate", "at_m", "truss_node", "beam", "force_N", "moment_Nm"});
+      PointForce pf;
+      std::optional<PlatePoint> point;
+      read_target(f, "plate", "a point force", point, pf.truss_node, pf.beam);
+      if (point) pf.point = *point;
+      pf.force = f.optional_vec3("force_N").value_or(Eigen::Vector3d::Zero());
+      pf.moment = f.optional_vec3("moment_Nm").value_or(Eigen::Vector3d::Zero());
+      lc.point_forces.push_back(pf);
+    }
+    for (const auto& p : o.array_of_objects("pressures")) {
+      p.allow_only({"plate", "pressure_Pa", "centre_m", "half_size_m"});
+      PressureLoad pl;
+      pl.plate = p.string("plate");
+      check_plate_ref(p, pl.plate);
+      pl.pressure = p.number("pressure_Pa");
+      if (p.has("centre_m") != p.has("half_size_m")) p.fail("centre_m", "a patch needs both centre_m and half_size_m");
+      if (p.has("centre_m")) {
+        pl.centre = p.vec2("centre_m");
+        pl.half_size = p.vec2("half_size_m");
+        if (!(pl.half_size->x() > 0 && pl.half_size->y() > 0)) p.fail("half_size_m", "must be positive");
       }
-      for (const auto& o : t.array_of_objects("members")) {
-        o.allow_only({"name", "from", "to", "material", "elements"});
-        TrussMemberSpec m;
-        m.name = o.string("name", "");
-        m.from = o.string("from");
-        m.to = o.string("to");
-        if (m.name.empty()) m.name = m.from + "-" + m.to;
-        unique(o, "truss member", m.name);
-        m.material = o.string("material");
-        m.elements = o.integer("elements", 1, 1);
-        if (!s.beam_materials.count(m.material)) o.fail("material", "no beam material named '" + m.material + "'");
-        if (!names.count("truss node:" + m.from)) o.fail("from", "no truss node named '" + m.from + "'");
-        if (!names.count("truss node:" + m.to)) o.fail("to", "no truss node named '" + m.to + "'");
-        if (m.from == m.to) o.fail("to", "a member needs two different nodes");
-        s.truss_members.push_back(m);
-      }
+      lc.pressures.push_back(pl);
     }
+    for (const auto& t : o.array_of_objects("temperatures")) {
+      t.allow_only({"plate", "soak_K", "gradient_K_per_m", "through_thickness_K"});
+      PlateTemperature pt;
+      pt.plate = t.string("plate");
+      check_plate_ref(t, pt.plate);
+      pt.soak = t.number("soak_K", 0.0);
+      if (t.has("gradient_K_per_m")) pt.gradient = t.vec2("gradient_K_per_m");
+      pt.through_thickness = t.number("through_thickness_K", 0.0);
+      lc.temperatures.push_back(pt);
+    }
+    lc.truss_soak = o.number("truss_soak_K", 0.0);
+    return lc;
+  }
+};
 
-    for (const auto& o : root.array_of_objects("beams")) {
-      o.allow_only({"name", "start_m", "end_m", "up", "material", "elements", "start_fix", "end_fix"});
-      BeamSpec b;
-      b.name = o.string("name");
-      unique(o, "beam", b.name);
-      b.start = o.vec3("start_m");
-      b.end = o.vec3("end_m");
-      if ((b.end - b.start).norm() <= 0) o.fail("end_m", "a beam needs a positive length");
-      b.up = o.optional_vec3("up").value_or(Eigen::Vector3d::UnitZ());
-      const Eigen::Vector3d axis = (b.end - b.start).normalized();
-      // The same 1e-3 (sine of the angle) below which the model replaces a truss member's default up vector.
-      if (b.up.norm() == 0 || axis.cross(b.up.normalized()).norm() < 1e-3) {
-        o.fail("up", "must not be parallel to the beam axis (angle at least 1 mrad)");
-      }
-      b.material = o.string("material");
-      if (!s.beam_materials.count(b.material)) o.fail("material", "no beam material named '" + b.material + "'");
-      b.elements = o.integer("elements", 1, 1);
-      b.start_fix = read_fixity(o, "start_fix");
-      b.end_fix = read_fixity(o, "end_fix");
-      s.beams.push_back(b);
-    }
+}  // namespace
 
-    for (const auto& o : root.array_of_objects("mounts")) {
-      s.mounts.push_back(read_mount(o, s, names));
-      unique(o, "mount", s.mounts.back().name);
-    }
-
-    for (const auto& o : root.array_of_objects("actuators")) {
-      o.allow_only({"name", "plate", "at_m", "truss_node", "piezo"});
-      ActuatorSpec a;
-      a.name = o.string("name");
-      unique(o, "actuator", a.name);
-      a.point = read_plate_point(o);
-      check_plate_ref(o, a.point.plate);
-      a.truss_node = o.string("truss_node");
-      if (!names.count("truss node:" + a.truss_node)) o.fail("truss_node", "no truss node named '" + a.truss_node + "'");
-      a.piezo = o.string("piezo");
-      if (!s.piezos.count(a.piezo)) o.fail("piezo", "no piezo stack named '" + a.piezo + "'");
-      s.actuators.push_back(a);
-    }
-
-    for (const auto& o : root.array_of_objects("hinges")) {
-      o.allow_only({"name", "fixed_plate", "moving_plate", "line_m", "deployed_angle_rad"});
-      HingeSpec h;
-      h.name = o.string("name");
-      unique(o, "hinge", h.name);
-      h.fixed_plate = o.string("fixed_plate");
-      h.moving_plate = o.string("moving_plate");
-      if (!s.find_plate(h.fixed_plate)) o.fail("fixed_plate", "no plate named '" + h.fixed_plate + "'");
-      if (!s.find_plate(h.moving_plate)) o.fail("moving_plate", "no plate named '" + h.moving_plate + "'");
-      const auto& l = o.raw("line_m");
-      if (!l.is_array() || l.size() != 2) o.fail("line_m", "expected two [x, y] points");
-      h.line[0] = json_vec2(l[0], o.key_path("line_m") + "[0]");
-      h.line[1] = json_vec2(l[1], o.key_path("line_m") + "[1]");
-      if ((h.line[1] - h.line[0]).norm() <= 0) o.fail("line_m", "the two points must differ");
-      h.deployed_angle = o.number("deployed_angle_rad", M_PI);
-      s.hinges.push_back(h);
-    }
-
-    for (const auto& o : root.array_of_objects("probes")) {
-      o.allow_only({"name", "plate", "at_m", "truss_node", "beam"});
-      ProbeSpec p;
-      p.name = o.string("name");
-      unique(o, "probe", p.name);
-      read_target(o, "name", "a probe", p.point, p.truss_node, p.beam);
-      s.probes.push_back(p);
-    }
-
-    for (const auto& o : root.array_of_objects("load_cases")) {
-      o.allow_only({"name", "actuator_voltages_V", "actuator_forces_N", "point_forces", "pressures", "temperatures",
-                    "truss_soak_K"});
-      LoadCase lc;
-      lc.name = o.string("name");
-      unique(o, "load case", lc.name);
-      for (const char* key : {"actuator_voltages_V", "actuator_forces_N"}) {
-        if (!o.has(key)) continue;
-        const auto m = o.object(key);
-        for (const auto& item : o.raw(key).items()) {
-          if (!names.count("actuator:" + item.key())) m.fail(item.key(), "no actuator named '" + item.key() + "'");
-          const double v = json_number(item.value(), m.key_path(item.key()));
-          (std::string(key) == "actuator_voltages_V" ? lc.actuator_voltages : lc.actuator_forces)[item.key()] = v;
-        }
-      }
-      for (const auto& f : o.array_of_objects("point_forces")) {
-        f.allow_only({"plate", "at_m", "truss_node", "beam", "force_N", "moment_Nm"});
-        PointForce pf;
-        std::optional<PlatePoint> point;
-        read_target(f, "plate", "a point force", point, pf.truss_node, pf.beam);
-        if (point) pf.point = *point;
-        pf.force = f.optional_vec3("force_N").value_or(Eigen::Vector3d::Zero());
-        pf.moment = f.optional_vec3("moment_Nm").value_or(Eigen::Vector3d::Zero());
-        lc.point_forces.push_back(pf);
-      }
-      for (const auto& p : o.array_of_objects("pressures")) {
-        p.allow_only({"plate", "pressure_Pa", "centre_m", "half_size_m"});
-        PressureLoad pl;
-        pl.plate = p.string("plate");
-        check_plate_ref(p, pl.plate);
-        pl.pressure = p.number("pressure_Pa");
-        if (p.has("centre_m") != p.has("half_size_m")) p.fail("centre_m", "a patch needs both centre_m and half_size_m");
-        if (p.has("centre_m")) {
-          pl.centre = p.vec2("centre_m");
-          pl.half_size = p.vec2("half_size_m");
-          if (!(pl.half_size->x() > 0 && pl.half_size->y() > 0)) p.fail("half_size_m", "must be positive");
-        }
-        lc.pressures.push_back(pl);
-      }
-      for (const auto& t : o.array_of_objects("temperatures")) {
-        t.allow_only({"plate", "soak_K", "gradient_K_per_m", "through_thickness_K"});
-        PlateTemperature pt;
-        pt.plate = t.string("plate");
-        check_plate_ref(t, pt.plate);
-        pt.soak = t.number("soak_K", 0.0);
-        if (t.has("gradient_K_per_m")) pt.gradient = t.vec2("gradient_K_per_m");
-        pt.through_thickness = t.number("through_thickness_K", 0.0);
-        lc.temperatures.push_back(pt);
-      }
-      lc.truss_soak = o.number("truss_soak_K", 0.0);
-      s.load_cases.push_back(lc);
-    }
-    if (s.plates.empty() && s.beams.empty() && s.truss_members.empty()) {
-      throw ConfigError("the description has no plates, beams or truss members: nothing to build");
-    }
-    if (root.has("deployment")) s.deployment = parse_deployment_spec(root.object("deployment"), s);
-    return s;
+StructureSpec parse_structure_spec(const std::string& json_text, const std::string& origin) {
+  const nlohmann::json doc = parse_json_text(json_text, origin);
+  try {
+    return SpecReader(doc).read();
   } catch (const ConfigError& e) {
     throw ConfigError(origin + ": " + e.what());
   }

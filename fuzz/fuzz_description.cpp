@@ -22,7 +22,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     auto spec = rtb::parse_structure_spec(text, "fuzz input");
     spec.max_dof = std::min(spec.max_dof, kFuzzMaxDof);
-    rtb::build_structure_model(spec);
+    rtb::bodies::build_structure_model(spec);
   } catch (const rtb::ConfigError&) {
     // refused as bad input: the expected outcome for most inputs
   }

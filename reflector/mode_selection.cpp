@@ -55,18 +55,6 @@ bool is_paper_mode_class(ModeClass c) {
   return c == ModeClass::Bending || c == ModeClass::Torsion || c == ModeClass::BendingTorsion;
 }
 
-std::string_view mode_class_name(ModeClass c) {
-  switch (c) {
-    case ModeClass::Rigid: return "rigid";
-    case ModeClass::Bending: return "bending";
-    case ModeClass::Torsion: return "torsion";
-    case ModeClass::BendingTorsion: return "bending-torsion";
-    case ModeClass::Repeated: return "repeated";
-    case ModeClass::Other: return "other";
-  }
-  return "unknown";
-}
-
 ModeSelection select_paper_modes(const PlateModeSet& modes) {
   validate_mode_set(modes);
   std::vector<int> cols;

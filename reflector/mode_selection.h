@@ -24,9 +24,6 @@ void validate_mode_set(const PlateModeSet& modes);
 // True for the classes the paper keeps: Bending, Torsion, BendingTorsion.
 bool is_paper_mode_class(ModeClass c);
 
-// Name of a class for messages and reports ("bending", "rigid", ...).
-std::string_view mode_class_name(ModeClass c);
-
 // Automatic selection: every Bending/Torsion/BendingTorsion mode, ascending mode number. Throws ModelError
 // naming the plate when no mode qualifies.
 ModeSelection select_paper_modes(const PlateModeSet& modes);

@@ -1,6 +1,8 @@
 // Least-squares surface fits of mode shapes on a tensor-product Legendre basis (see surface_fit.h).
 #include "reflector/surface_fit.h"
 
+#include "core/rms.h"
+
 #include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
@@ -63,8 +65,6 @@ DegreeFit fit_at_degree(const TensorLegendreBasis& basis, FitBasis kind, const E
     if (std::isfinite(f.loo_rms(s))) f.loo_rms(s) = std::sqrt(f.loo_rms(s) / static_cast<double>(y.rows()));
   return f;
 }
-
-double rms(const Eigen::VectorXd& v) { return std::sqrt(v.squaredNorm() / static_cast<double>(v.size())); }
 
 double ratio_or_zero(double num, double den) { return den > 0 ? num / den : 0.0; }
 

@@ -10,19 +10,19 @@
 namespace rtb::render {
 
 CameraPreset camera_preset_from_name(const std::string& name) {
-  if (name == "isometric") return CameraPreset::isometric;
-  if (name == "top") return CameraPreset::top;
-  if (name == "front") return CameraPreset::front;
-  if (name == "side") return CameraPreset::side;
+  if (name == "isometric") return CameraPreset::Isometric;
+  if (name == "top") return CameraPreset::Top;
+  if (name == "front") return CameraPreset::Front;
+  if (name == "side") return CameraPreset::Side;
   throw ConfigError("unknown camera preset '" + name + "': use isometric, top, front or side");
 }
 
 std::string camera_preset_name(CameraPreset preset) {
   switch (preset) {
-    case CameraPreset::isometric: return "isometric";
-    case CameraPreset::top: return "top";
-    case CameraPreset::front: return "front";
-    case CameraPreset::side: return "side";
+    case CameraPreset::Isometric: return "isometric";
+    case CameraPreset::Top: return "top";
+    case CameraPreset::Front: return "front";
+    case CameraPreset::Side: return "side";
   }
   return "isometric";
 }
@@ -30,19 +30,19 @@ std::string camera_preset_name(CameraPreset preset) {
 Camera camera_preset(CameraPreset preset) {
   Camera c;
   switch (preset) {
-    case CameraPreset::isometric:
+    case CameraPreset::Isometric:
       c.view_direction = Eigen::Vector3d(-1.0, 1.0, -1.0);
       c.up = Eigen::Vector3d(0.0, 0.0, 1.0);
       break;
-    case CameraPreset::top:
+    case CameraPreset::Top:
       c.view_direction = Eigen::Vector3d(0.0, 0.0, -1.0);
       c.up = Eigen::Vector3d(0.0, 1.0, 0.0);
       break;
-    case CameraPreset::front:
+    case CameraPreset::Front:
       c.view_direction = Eigen::Vector3d(0.0, 1.0, 0.0);
       c.up = Eigen::Vector3d(0.0, 0.0, 1.0);
       break;
-    case CameraPreset::side:
+    case CameraPreset::Side:
       c.view_direction = Eigen::Vector3d(-1.0, 0.0, 0.0);
       c.up = Eigen::Vector3d(0.0, 0.0, 1.0);
       break;

@@ -7,7 +7,7 @@
 
 namespace rtb::render {
 
-enum class CameraPreset { isometric, top, front, side };
+enum class CameraPreset { Isometric, Top, Front, Side };
 
 // Parses "isometric", "top", "front" or "side"; throws ConfigError listing them otherwise.
 CameraPreset camera_preset_from_name(const std::string& name);

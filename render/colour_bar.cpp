@@ -27,8 +27,8 @@ std::vector<double> draw_colour_bar(Image& image, const TextRenderer& text, doub
   image.fill_rect(s.x - 1, s.y - 1, 1, s.bar_height + 2, black);
   image.fill_rect(s.x + s.bar_width, s.y - 1, 1, s.bar_height + 2, black);
   if (!s.heading.empty()) {
-    text.draw(image, s.heading, s.x + s.bar_width / 2, s.y - s.font_px / 2, s.font_px, black, HAlign::centre,
-              VAlign::bottom);
+    text.draw(image, s.heading, s.x + s.bar_width / 2, s.y - s.font_px / 2, s.font_px, black, HAlign::Centre,
+              VAlign::Bottom);
   }
   const double dlo = lo * unit.factor, dhi = hi * unit.factor;
   const int target = std::max(3, std::min(8, s.bar_height / (3 * s.font_px)));
@@ -41,8 +41,8 @@ std::vector<double> draw_colour_bar(Image& image, const TextRenderer& text, doub
     image.fill_rect(s.x + s.bar_width + 1, y, tick_len / 2, 1, black);
     std::string label = tick_label(v, ticks.decimals);
     if (label[0] == '-') label = "\u2212" + label.substr(1);  // typographic minus sign
-    text.draw(image, label, s.x + s.bar_width + tick_len / 2 + s.font_px / 3, y, s.font_px, black, HAlign::left,
-              VAlign::middle);
+    text.draw(image, label, s.x + s.bar_width + tick_len / 2 + s.font_px / 3, y, s.font_px, black, HAlign::Left,
+              VAlign::Middle);
   }
   return ticks.values;
 }

@@ -60,15 +60,15 @@ Image contact_sheet(const std::vector<Image>& images, const std::vector<std::str
   const Rgb8 black{0, 0, 0}, frame{170, 170, 170};
   if (!o.title.empty()) {
     text.draw(sheet, o.title, sheet.width / 2, o.caption_px, static_cast<int>(o.caption_px * 1.4), black,
-              HAlign::centre, VAlign::top);
+              HAlign::Centre, VAlign::Top);
   }
   for (std::size_t i = 0; i < images.size(); ++i) {
     const int c = static_cast<int>(i) % cols, r = static_cast<int>(i) / cols;
     const int x = pad + c * (tw + pad), y = title_h + pad + r * (th + cap_h + pad);
     sheet.fill_rect(x - 1, y - 1, tw + 2, th + 2, frame);
     blit(resize_area(images[i], tw, th), sheet, x, y);
-    text.draw(sheet, captions[i], x + tw / 2, y + th + o.caption_px / 2, o.caption_px, black, HAlign::centre,
-              VAlign::top);
+    text.draw(sheet, captions[i], x + tw / 2, y + th + o.caption_px / 2, o.caption_px, black, HAlign::Centre,
+              VAlign::Top);
   }
   return sheet;
 }

@@ -91,7 +91,7 @@ Scene demo_reflector_scene() {
     actuators.lines.segments.row(k) << 2 * k, 2 * k + 1;
   }
   markers.lines.name = "actuator heads";
-  markers.style = LineStyle::markers;
+  markers.style = LineStyle::Markers;
   markers.colour = {200, 40, 40};
   markers.width_px = 6.0;
   markers.lines.points = actuators.lines.points(Eigen::seq(1, Eigen::last, 2), Eigen::all);

@@ -43,8 +43,8 @@ int main(int argc, char** argv) {
     r::SnapshotOptions o;
     o.deformation_scale = r::auto_deformation_scale(scene);
     o.title = "Synthetic thermal deformation, 5 m reflector (demo)";
-    for (auto preset : {r::CameraPreset::isometric, r::CameraPreset::top, r::CameraPreset::front,
-                        r::CameraPreset::side}) {
+    for (auto preset : {r::CameraPreset::Isometric, r::CameraPreset::Top, r::CameraPreset::Front,
+                        r::CameraPreset::Side}) {
       o.camera = r::camera_preset(preset);
       t0 = Clock::now();
       const r::Image img = renderer.render(scene, o);
@@ -59,8 +59,8 @@ int main(int argc, char** argv) {
       r::Scene one;
       one.surfaces.push_back(scene.surfaces[5]);
       r::SnapshotOptions p;
-      p.camera = r::camera_preset(r::CameraPreset::top);
-      p.range = r::RangeMode::symmetric;
+      p.camera = r::camera_preset(r::CameraPreset::Top);
+      p.range = r::RangeMode::Symmetric;
       p.deformation_scale = r::auto_deformation_scale(one);
       p.title = "Plate 5 alone, symmetric colour range, top view: a deliberately long title that has to shrink";
       p.annotation = "single plate";
@@ -82,8 +82,8 @@ int main(int argc, char** argv) {
     std::vector<r::Image> frames;
     std::vector<std::string> captions;
     std::vector<r::PvdEntry> pvd;
-    o.camera = r::camera_preset(r::CameraPreset::isometric);
-    o.range = r::RangeMode::fixed;
+    o.camera = r::camera_preset(r::CameraPreset::Isometric);
+    o.range = r::RangeMode::Fixed;
     const r::ColourRange full = r::resolve_range(scene, r::SnapshotOptions{});
     o.range_min = full.lo;
     o.range_max = full.hi;

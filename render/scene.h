@@ -16,12 +16,12 @@ struct SurfaceLayer {
   Eigen::MatrixX3d displacement;    // empty, or one row per node [m]; multiplied by the deformation scale
 };
 
-enum class LineStyle { lines, markers };
+enum class LineStyle { Lines, Markers };
 
 struct LineLayer {
   LineSet lines;
   Eigen::MatrixX3d displacement;    // empty, or one row per point [m]
-  LineStyle style = LineStyle::lines;
+  LineStyle style = LineStyle::Lines;
   Rgb8 colour{90, 90, 90};
   double width_px = 2.0;            // line width or marker size in output pixels
 };

@@ -20,18 +20,18 @@ ColourRange resolve_range(const Scene& scene, const SnapshotOptions& o) {
   }
   ColourRange r;
   switch (o.range) {
-    case RangeMode::fixed:
+    case RangeMode::Fixed:
       if (!std::isfinite(o.range_min) || !std::isfinite(o.range_max) || !(o.range_max > o.range_min)) {
         throw ConfigError("fixed colour range [" + std::to_string(o.range_min) + ", " +
                           std::to_string(o.range_max) + "] is invalid: give finite range_min < range_max");
       }
       return {o.range_min, o.range_max};
-    case RangeMode::symmetric:
+    case RangeMode::Symmetric:
       if (!any) return r;
       hi = std::max(std::abs(lo), std::abs(hi));
       lo = -hi;
       break;
-    case RangeMode::automatic:
+    case RangeMode::Automatic:
       if (!any) return r;
       break;
   }

@@ -12,9 +12,9 @@
 namespace rtb::render {
 
 enum class RangeMode {
-  automatic,  // [min, max] of the field values over all surfaces
-  symmetric,  // [-m, m] with m the largest |value|
-  fixed,      // [range_min, range_max] as given (for comparable before/after images)
+  Automatic,  // [min, max] of the field values over all surfaces
+  Symmetric,  // [-m, m] with m the largest |value|
+  Fixed,      // [range_min, range_max] as given (for comparable before/after images)
 };
 
 // The head light of the fixed-function model: colour = field colour x (ambient + diffuse max(0, n . l)) with
@@ -29,9 +29,9 @@ struct Lighting {
 struct SnapshotOptions {
   int width = 1200, height = 900;  // output image [px]
   int supersample = 3;             // render at this multiple and box-filter down (1 to 4)
-  Camera camera = camera_preset(CameraPreset::isometric);
-  RangeMode range = RangeMode::automatic;
-  double range_min = 0.0, range_max = 0.0;  // field unit, for RangeMode::fixed
+  Camera camera = camera_preset(CameraPreset::Isometric);
+  RangeMode range = RangeMode::Automatic;
+  double range_min = 0.0, range_max = 0.0;  // field unit, for RangeMode::Fixed
   double deformation_scale = 1.0;           // multiplies every displacement
   bool lighting = true;                     // false: flat, unlit colours (exact colour-map values)
   Lighting light;

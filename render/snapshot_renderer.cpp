@@ -210,7 +210,7 @@ struct SnapshotRenderer::Impl {
       const Eigen::MatrixX3d& p = line_pts[i];
       glColor3ub(l.colour.r, l.colour.g, l.colour.b);
       const auto size = static_cast<GLfloat>(l.width_px * ss);
-      if (l.style == LineStyle::lines) {
+      if (l.style == LineStyle::Lines) {
         glLineWidth(size);
         glBegin(GL_LINES);
         for (Eigen::Index s = 0; s < l.lines.segments.rows(); ++s)
@@ -265,7 +265,7 @@ Image SnapshotRenderer::render(const Scene& scene, const SnapshotOptions& o) {
   const TextRenderer& text = impl_->text;
   if (!o.title.empty()) {
     const int px = fitting_size(text, o.title, L.title_px, o.width - L.label_px);
-    text.draw(out, o.title, o.width / 2, L.title_px / 2, px, black, HAlign::centre, VAlign::top);
+    text.draw(out, o.title, o.width / 2, L.title_px / 2, px, black, HAlign::Centre, VAlign::Top);
   }
   std::string footer;
   bool displaced = false;
@@ -284,9 +284,9 @@ Image SnapshotRenderer::render(const Scene& scene, const SnapshotOptions& o) {
     draw_colour_bar(out, text, range.lo, range.hi, unit, style);
     const std::string heading = unit.label.empty() ? label : label + " [" + unit.label + "]";
     text.draw(out, heading, o.width - L.label_px, L.bar_y - L.label_px,
-              fitting_size(text, heading, L.label_px, o.width - L.label_px), black, HAlign::right,
-              VAlign::bottom);
-    const char* mode = o.range == RangeMode::fixed ? "fixed" : o.range == RangeMode::symmetric ? "symmetric" : "data";
+              fitting_size(text, heading, L.label_px, o.width - L.label_px), black, HAlign::Right,
+              VAlign::Bottom);
+    const char* mode = o.range == RangeMode::Fixed ? "fixed" : o.range == RangeMode::Symmetric ? "symmetric" : "data";
     if (!footer.empty()) footer += "    ";
     footer += "Colour range " + format_value(range.lo * unit.factor) + " to " + format_value(range.hi * unit.factor) +
               " " + unit.label + " (" + mode + ")";
@@ -294,8 +294,8 @@ Image SnapshotRenderer::render(const Scene& scene, const SnapshotOptions& o) {
   if (!o.annotation.empty()) footer += (footer.empty() ? "" : "    ") + o.annotation;
   if (!footer.empty()) {
     text.draw(out, footer, L.label_px / 2, o.height - L.label_px * 7 / 10,
-              fitting_size(text, footer, L.label_px, o.width - L.label_px), black, HAlign::left,
-              VAlign::bottom);
+              fitting_size(text, footer, L.label_px, o.width - L.label_px), black, HAlign::Left,
+              VAlign::Bottom);
   }
   return out;
 }

@@ -107,8 +107,8 @@ int TextRenderer::draw(Image& image, const std::string& text, int x, int y, int 
   const int width = text_width(text, pixel_size);
   const int asc = ascender(pixel_size), desc = descender(pixel_size);
   face_->size(pixel_size);
-  int x0 = h == HAlign::left ? x : h == HAlign::centre ? x - width / 2 : x - width;
-  int baseline = v == VAlign::baseline ? y : v == VAlign::top ? y + asc : v == VAlign::bottom ? y - desc
+  int x0 = h == HAlign::Left ? x : h == HAlign::Centre ? x - width / 2 : x - width;
+  int baseline = v == VAlign::Baseline ? y : v == VAlign::Top ? y + asc : v == VAlign::Bottom ? y - desc
                                                                                           : y + (asc - desc) / 2;
   FT_Face f = face_->face;
   walk_glyphs(f, text, [&](FT_UInt glyph, long pen) -> long {

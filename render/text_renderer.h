@@ -10,8 +10,8 @@
 namespace rtb::render {
 
 // Where the text's reference point (x, y) sits relative to the text box.
-enum class HAlign { left, centre, right };
-enum class VAlign { top, middle, baseline, bottom };
+enum class HAlign { Left, Centre, Right };
+enum class VAlign { Top, Middle, Baseline, Bottom };
 
 class TextRenderer {
  public:
@@ -31,7 +31,7 @@ class TextRenderer {
 
   // Draws `text` with its reference point at (x, y); returns the drawn width.
   int draw(Image& image, const std::string& text, int x, int y, int pixel_size, Rgb8 colour,
-           HAlign h = HAlign::left, VAlign v = VAlign::baseline) const;
+           HAlign h = HAlign::Left, VAlign v = VAlign::Baseline) const;
 
  private:
   struct Face;

@@ -57,6 +57,7 @@ rtb_warnings(rtb_verify)
 
 add_executable(rtb
   cli/rtb_main.cpp
+  cli/cli_options.cpp
   cli/cli_config.cpp
   cli/cli_static.cpp
   cli/cli_run.cpp

@@ -13,7 +13,7 @@
 #include "core/error.h"
 #include "element_fd.h"
 
-namespace rtb::fe {
+namespace rtb::bodies {
 namespace {
 
 using testing::fd_energy_gradient;
@@ -192,4 +192,4 @@ TEST(BeamSections, SquareTorsionConstantMatchesTimoshenkoGoodier) {
 }
 
 }  // namespace
-}  // namespace rtb::fe
+}  // namespace rtb::bodies

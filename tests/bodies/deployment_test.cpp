@@ -10,7 +10,7 @@
 #include "core/error.h"
 #include "core/spec_json.h"
 
-namespace rtb {
+namespace rtb::bodies {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -225,4 +225,4 @@ TEST(Deployment, DescriptionErrorsNameTheItem) {
 }
 
 }  // namespace
-}  // namespace rtb
+}  // namespace rtb::bodies

@@ -6,7 +6,7 @@
 #include "bodies/deployment.h"
 #include "core/spec_json.h"
 
-namespace rtb {
+namespace rtb::bodies {
 namespace {
 
 TEST(DeploymentValidation, DefaultSequenceLatchesAllFourPlates) {
@@ -29,4 +29,4 @@ TEST(DeploymentValidation, DefaultSequenceLatchesAllFourPlates) {
 }
 
 }  // namespace
-}  // namespace rtb
+}  // namespace rtb::bodies

@@ -5,7 +5,7 @@
 
 #include "bodies/rotation_log.h"
 
-namespace rtb::fe::testing {
+namespace rtb::bodies::testing {
 
 template <class Input>
 Input perturbed(Input in, int k, double h) {
@@ -39,4 +39,4 @@ Eigen::Matrix<double, N, 1> fd_energy_gradient(const Element& element, const Inp
   return g;
 }
 
-}  // namespace rtb::fe::testing
+}  // namespace rtb::bodies::testing

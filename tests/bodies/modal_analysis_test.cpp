@@ -13,7 +13,7 @@
 #include "core/mode_set_io.h"
 #include "test_structures.h"
 
-namespace rtb {
+namespace rtb::bodies {
 namespace {
 
 StructureSpec free_square_plate(int n) {
@@ -162,4 +162,4 @@ TEST(ModalAnalysis, RejectsCountsOutsideTheProblem) {
 }
 
 }  // namespace
-}  // namespace rtb
+}  // namespace rtb::bodies

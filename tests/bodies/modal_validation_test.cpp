@@ -13,7 +13,7 @@
 #include "bodies/mode_classifier.h"
 #include "test_structures.h"
 
-namespace rtb {
+namespace rtb::bodies {
 namespace {
 
 // Aluminium plate 1 m x 1 m x 5 mm (test_structures.h): thin enough that Mindlin shear and rotary inertia
@@ -109,4 +109,4 @@ TEST(ModalValidation, CantileverBeamFirstFourBendingFrequencies) {
 }
 
 }  // namespace
-}  // namespace rtb
+}  // namespace rtb::bodies

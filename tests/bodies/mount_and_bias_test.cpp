@@ -11,7 +11,7 @@
 #include "core/piezo_stack.h"
 #include "test_structures.h"
 
-namespace rtb {
+namespace rtb::bodies {
 namespace {
 
 // A free flat 1.0 m x 0.6 m aluminium plate held in z at three corners (determinate out of its plane) and, in its
@@ -178,4 +178,4 @@ TEST(PiezoBias, LawInvertsAndRangesAreAboutTheBias) {
 }
 
 }  // namespace
-}  // namespace rtb
+}  // namespace rtb::bodies

@@ -9,7 +9,7 @@
 #include "bodies/static_solver.h"
 #include "test_structures.h"
 
-namespace rtb {
+namespace rtb::bodies {
 namespace {
 
 using test::rectangular_plate;
@@ -228,4 +228,4 @@ TEST(PlateValidation, FreePlatePatchTestUnderUniformEdgeMoments) {
 }
 
 }  // namespace
-}  // namespace rtb
+}  // namespace rtb::bodies

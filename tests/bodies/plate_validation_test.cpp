@@ -16,10 +16,10 @@
 
 #include "shell_test_assembler.h"
 
-namespace rtb::fe {
+namespace rtb::bodies {
 namespace {
 
-using namespace rtb::fe::testing;
+using namespace rtb::bodies::testing;
 
 struct PlateResult {
   double w_uniform;  // centre deflection under uniform q = 1
@@ -28,9 +28,9 @@ struct PlateResult {
 };
 
 // all four edges simply supported, all clamped, or x = 0, a simply supported and y = 0, a free
-enum class Edges { kSimplySupported, kClamped, kTwoFree };
+enum class Edges { SimplySupported, Clamped, TwoFree };
 
-PlateResult square_plate(const ShellSection& s, double a, int N, Edges edges = Edges::kSimplySupported) {
+PlateResult square_plate(const ShellSection& s, double a, int N, Edges edges = Edges::SimplySupported) {
   const ShellMesh m = rectangular_mesh(a, a, N, N);
   const Assembled K0 = assemble(m, s, rest_state(m));
   std::map<int, double> bc;
@@ -39,9 +39,9 @@ PlateResult square_plate(const ShellSection& s, double a, int N, Edges edges = E
       const int n = j * (N + 1) + i;
       for (int k : {kUx, kUy, kTz}) bc[dof(n, k)] = 0.0;  // membrane decoupled from bending in a flat plate
       if (i == 0 || i == N) bc[dof(n, kUz)] = bc[dof(n, kTx)] = 0.0;  // x = 0, a: w = 0, w,y ~ theta_x = 0
-      if ((j == 0 || j == N) && edges != Edges::kTwoFree)
+      if ((j == 0 || j == N) && edges != Edges::TwoFree)
         bc[dof(n, kUz)] = bc[dof(n, kTy)] = 0.0;  // y = 0, a: w = 0, theta_y = 0
-      if (edges == Edges::kClamped && (i == 0 || i == N || j == 0 || j == N)) bc[dof(n, kTx)] = bc[dof(n, kTy)] = 0.0;
+      if (edges == Edges::Clamped && (i == 0 || i == N || j == 0 || j == N)) bc[dof(n, kTx)] = bc[dof(n, kTy)] = 0.0;
     }
   Eigen::Matrix<double, 6, 1> q;
   q << 0, 0, 0, 0, 0, 1.0;
@@ -153,7 +153,7 @@ TEST(PlateValidation, ThinClampedSquareConvergesAtSecondOrder) {
   const double w_ref = 0.00126532 * a * a * a * a / s.D(0, 0);
   std::vector<double> e;
   for (int N : {8, 16, 32}) {
-    e.push_back(square_plate(s, a, N, Edges::kClamped).w_uniform / w_ref - 1.0);
+    e.push_back(square_plate(s, a, N, Edges::Clamped).w_uniform / w_ref - 1.0);
     std::printf("clamped N = %2d  uniform error %+.4e\n", N, e.back());
   }
   // Measured (2026-12-14): N = 8, 16, 32: -1.154e-2, -2.884e-3, -7.081e-4, orders 2.00, 2.03; second order
@@ -201,7 +201,7 @@ TEST(PlateValidation, SquareWithTwoFreeEdgesMatchesLevySolution) {
   std::printf("Levy: centre %.7f  free edge %.7f\n", wc_ref, we_ref);
   std::vector<double> ec, ee;
   for (int N : {8, 16, 32}) {
-    const PlateResult r = square_plate(s, a, N, Edges::kTwoFree);
+    const PlateResult r = square_plate(s, a, N, Edges::TwoFree);
     ec.push_back(r.w_uniform / scale / wc_ref - 1.0);
     ee.push_back(r.w_edge / scale / we_ref - 1.0);
     std::printf("two free edges N = %2d  centre error %+.4e  free-edge error %+.4e\n", N, ec.back(), ee.back());
@@ -221,4 +221,4 @@ TEST(PlateValidation, SquareWithTwoFreeEdgesMatchesLevySolution) {
 }
 
 }  // namespace
-}  // namespace rtb::fe
+}  // namespace rtb::bodies

@@ -11,7 +11,7 @@
 #include "core/error.h"
 #include "element_fd.h"
 
-namespace rtb::fe {
+namespace rtb::bodies {
 namespace {
 
 using testing::fd_energy_gradient;
@@ -200,4 +200,4 @@ TEST(ShellMitc4, DegenerateGeometryIsAModelError) {
 }
 
 }  // namespace
-}  // namespace rtb::fe
+}  // namespace rtb::bodies

@@ -12,10 +12,10 @@
 #include "bodies/shell_mitc4_local.h"
 #include "shell_test_assembler.h"
 
-namespace rtb::fe {
+namespace rtb::bodies {
 namespace {
 
-using namespace rtb::fe::testing;
+using namespace rtb::bodies::testing;
 
 constexpr double kE = 70e9, kNu = 0.3, kH = 2e-3;  // aluminium-like plate (values only set scales)
 constexpr int kCorners = 4, kNodes = 8;
@@ -205,4 +205,4 @@ TEST(ShellPatch, RotatedFreePatchSolvedByNewtonKeepsTheCurvature) {
 }
 
 }  // namespace
-}  // namespace rtb::fe
+}  // namespace rtb::bodies

@@ -7,7 +7,7 @@
 
 #include "bodies/shell_section.h"
 
-namespace rtb::fe {
+namespace rtb::bodies {
 namespace {
 
 TEST(ShellSection, SandwichBendingStiffnessIsTheFacesIntegral) {
@@ -28,4 +28,4 @@ TEST(ShellSection, SandwichBendingStiffnessIsTheFacesIntegral) {
 }
 
 }  // namespace
-}  // namespace rtb::fe
+}  // namespace rtb::bodies

@@ -8,7 +8,7 @@
 
 #include "bodies/rotation_log.h"
 
-namespace rtb::fe::testing {
+namespace rtb::bodies::testing {
 
 ShellMesh rectangular_mesh(double a, double b, int nx, int ny) {
   ShellMesh m;
@@ -159,4 +159,4 @@ NewtonResult solve_newton(const ShellMesh& mesh, const ShellSection& s, NodeStat
   return res;
 }
 
-}  // namespace rtb::fe::testing
+}  // namespace rtb::bodies::testing

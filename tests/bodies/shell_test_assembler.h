@@ -11,7 +11,7 @@
 
 #include "bodies/shell_mitc4.h"
 
-namespace rtb::fe::testing {
+namespace rtb::bodies::testing {
 
 struct ShellMesh {
   std::vector<Eigen::Vector3d> nodes;
@@ -62,4 +62,4 @@ NewtonResult solve_newton(const ShellMesh& mesh, const ShellSection& s, NodeStat
 inline int dof(int node, int k) { return 6 * node + k; }
 enum : int { kTx = 0, kTy = 1, kTz = 2, kUx = 3, kUy = 4, kUz = 5 };
 
-}  // namespace rtb::fe::testing
+}  // namespace rtb::bodies::testing

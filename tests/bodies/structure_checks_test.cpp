@@ -10,7 +10,7 @@
 #include "core/error.h"
 #include "core/spec_json.h"
 
-namespace rtb {
+namespace rtb::bodies {
 namespace {
 
 void expect_refused(const StructureSpec& spec, std::initializer_list<const char*> fragments) {
@@ -105,4 +105,4 @@ TEST(BodiesStructureChecks, OversizedMeshIsRefusedBeforeAllocationNamingTheKey) 
 }
 
 }  // namespace
-}  // namespace rtb
+}  // namespace rtb::bodies

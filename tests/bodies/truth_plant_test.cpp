@@ -14,7 +14,7 @@
 #include "core/spec_json.h"
 #include "test_structures.h"
 
-namespace rtb {
+namespace rtb::bodies {
 namespace {
 
 // A free-floating plate with a two-element truss member hanging from it on three piezo actuators.
@@ -294,9 +294,8 @@ TEST(TruthPlant, DefaultAntennaHasAtLeast5000DegreesOfFreedom) {
 }
 
 }  // namespace
-}  // namespace rtb
-
-namespace rtb {
+}  // namespace rtb::bodies
+namespace rtb::bodies {
 namespace {
 
 TEST(StructureModel, PointOffItsPlateNamesTheReferencingItem) {
@@ -312,4 +311,4 @@ TEST(StructureModel, PointOffItsPlateNamesTheReferencingItem) {
 }
 
 }  // namespace
-}  // namespace rtb
+}  // namespace rtb::bodies

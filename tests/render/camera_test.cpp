@@ -17,24 +17,24 @@ Eigen::MatrixX3d box_corners() {
 }
 
 TEST(RenderCamera, PresetsAreRightHandedRotationsWithTheDocumentedAxes) {
-  for (auto preset : {CameraPreset::isometric, CameraPreset::top, CameraPreset::front, CameraPreset::side}) {
+  for (auto preset : {CameraPreset::Isometric, CameraPreset::Top, CameraPreset::Front, CameraPreset::Side}) {
     const View v = make_view(camera_preset(preset), box_corners(), 4.0 / 3.0);
     const Eigen::Matrix3d r = v.model_view.topLeftCorner<3, 3>();
     EXPECT_TRUE((r * r.transpose()).isIdentity(1e-12)) << camera_preset_name(preset);
     EXPECT_NEAR(r.determinant(), 1.0, 1e-12);
     EXPECT_EQ(camera_preset_from_name(camera_preset_name(preset)), preset);
   }
-  const Eigen::Matrix3d top = make_view(camera_preset(CameraPreset::top), box_corners(), 1.0).model_view.topLeftCorner<3, 3>();
+  const Eigen::Matrix3d top = make_view(camera_preset(CameraPreset::Top), box_corners(), 1.0).model_view.topLeftCorner<3, 3>();
   EXPECT_TRUE(top.row(0).isApprox(Eigen::RowVector3d(1, 0, 0)));  // x to the right
   EXPECT_TRUE(top.row(1).isApprox(Eigen::RowVector3d(0, 1, 0)));  // y up
-  const Eigen::Matrix3d front = make_view(camera_preset(CameraPreset::front), box_corners(), 1.0).model_view.topLeftCorner<3, 3>();
+  const Eigen::Matrix3d front = make_view(camera_preset(CameraPreset::Front), box_corners(), 1.0).model_view.topLeftCorner<3, 3>();
   EXPECT_TRUE(front.row(0).isApprox(Eigen::RowVector3d(1, 0, 0)));
   EXPECT_TRUE(front.row(1).isApprox(Eigen::RowVector3d(0, 0, 1)));  // z up
   EXPECT_THROW(camera_preset_from_name("oblique"), ConfigError);
 }
 
 TEST(RenderCamera, FitFramesAllPointsWithTheMarginAndAspect) {
-  Camera c = camera_preset(CameraPreset::isometric);
+  Camera c = camera_preset(CameraPreset::Isometric);
   c.margin = 0.1;
   const double aspect = 1.6;
   const Eigen::MatrixX3d p = box_corners();

@@ -49,8 +49,8 @@ SnapshotOptions top_view_options() {
   o.width = 320;
   o.height = 240;
   o.supersample = 2;
-  o.camera = camera_preset(CameraPreset::top);
-  o.range = RangeMode::fixed;
+  o.camera = camera_preset(CameraPreset::Top);
+  o.range = RangeMode::Fixed;
   o.range_min = 0.0;
   o.range_max = 1.0;
   o.lighting = false;
@@ -104,7 +104,7 @@ TEST(RenderSnapshot, SymmetricRangePutsZeroAtTheMiddleColour) {
   scene.surfaces.push_back(flat_plate());
   scene.surfaces[0].field.values = 4.0 * scene.surfaces[0].field.values.array() - 1.0;
   SnapshotOptions o = top_view_options();
-  o.range = RangeMode::symmetric;
+  o.range = RangeMode::Symmetric;
   const ColourRange r = resolve_range(scene, o);
   EXPECT_DOUBLE_EQ(r.lo, -3.0);
   EXPECT_DOUBLE_EQ(r.hi, 3.0);
@@ -210,7 +210,7 @@ TEST(RenderSnapshot, ColourBarRunsFromViridisZeroToOneWithNiceTicks) {
   o.width = 480;
   o.height = 360;
   o.colour_bar = true;
-  o.range = RangeMode::automatic;
+  o.range = RangeMode::Automatic;
   const Image img = renderer().render(scene, o);
   const SnapshotLayout L = snapshot_layout(o);
   const int cx = L.bar_x + L.bar_w / 2;

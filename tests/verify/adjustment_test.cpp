@@ -18,6 +18,7 @@
 #include "lqr/least_squares_correction.h"
 #include "lqr/loop_radius.h"
 #include "lqr/lqr_controller.h"
+#include "core/rms.h"
 #include "verify/adjustment/adjustment_campaign.h"
 #include "verify/adjustment/adjustment_loop.h"
 #include "verify/paper/paper_data.h"
@@ -26,21 +27,19 @@
 #include "verify/surface/surface_error.h"
 #include "verify/thermal/thermal_load.h"
 
-namespace rtb {
+namespace rtb::verify {
 namespace {
-
-double rms(const Eigen::VectorXd& v) { return std::sqrt(v.squaredNorm() / double(v.size())); }
 
 // One truth plant per stroke setting, shared by the tests (building and factorising costs about a second):
 // the description's stacks, unlimited stroke, a range of +-5 V about the bias (too little for the equinox), and
 // the paper's nodal actuation (normal forces at the sensor nodes, the description's stacks left at their bias).
-enum class Stroke { description, unlimited, narrow, nodal };
+enum class Stroke { Description, Unlimited, Narrow, Nodal };
 struct Rig {
-  std::unique_ptr<TruthPlant> plant;
-  std::unique_ptr<StaticSolver> solver;
+  std::unique_ptr<bodies::TruthPlant> plant;
+  std::unique_ptr<bodies::StaticSolver> solver;
   std::unique_ptr<AdjustmentPlant> adj;
   MeasuredInfluence influence;
-  ModelLoadCase base;
+  bodies::ModelLoadCase base;
 };
 
 Rig& rig(Stroke stroke) {
@@ -49,19 +48,19 @@ Rig& rig(Stroke stroke) {
   if (!r) {
     r = std::make_unique<Rig>();
     auto spec = default_antenna_spec();
-    if (stroke == Stroke::unlimited) spec = with_unlimited_stroke(std::move(spec));
-    if (stroke == Stroke::narrow) {
+    if (stroke == Stroke::Unlimited) spec = with_unlimited_stroke(std::move(spec));
+    if (stroke == Stroke::Narrow) {
       for (auto& [name, p] : spec.piezos) {
         p.voltage_min = p.bias - 5;
         p.voltage_max = p.bias + 5;
       }
     }
-    r->plant = std::make_unique<TruthPlant>(build_structure_model(spec));
-    r->solver = std::make_unique<StaticSolver>(*r->plant);
+    r->plant = std::make_unique<bodies::TruthPlant>(bodies::build_structure_model(spec));
+    r->solver = std::make_unique<bodies::StaticSolver>(*r->plant);
     r->base = equinox_load_case(r->plant->model());
     r->adj = std::make_unique<AdjustmentPlant>(*r->solver, r->plant->model(),
                                                adjustment_set(r->plant->model(), "lower_left"), r->base,
-                                               stroke == Stroke::nodal ? ActuatorLoad::Nodal : ActuatorLoad::Stack);
+                                               stroke == Stroke::Nodal ? ActuatorLoad::Nodal : ActuatorLoad::Stack);
     r->influence = r->adj->measure_influence();
   }
   return *r;
@@ -74,7 +73,7 @@ struct LqrRun {
 };
 LqrRun lqr_run(Rig& r, AdjustmentTarget target, int steps) {
   const Eigen::MatrixXd& Z = r.influence.sensors;
-  LqrRun out{design_shape_controller(ControllerKind::lqr, Z, Z, plant_force_limits(*r.adj)), {}};
+  LqrRun out{design_shape_controller(ControllerKind::Lqr, Z, Z, plant_force_limits(*r.adj)), {}};
   AdjustmentOptions o;
   o.max_steps = steps;
   o.target = target;
@@ -112,23 +111,23 @@ TEST(RuzeLoss, TextbookValues) {
 TEST(AdjustmentDesign, RadiusOfAMisscaledModelIsExact) {
   // Iterated least squares designed on Z / 3 closes e(k+1) = (I - Z 3 Z^-1) e(k) = -2 e(k) on the truth: radius 2,
   // and 0 on its own model (I - Z Z^+ = 0 for a square invertible Z); eigenvalue rounding ~ 1e-12 at this size.
-  auto& r = rig(Stroke::unlimited);
+  auto& r = rig(Stroke::Unlimited);
   const Eigen::MatrixXd& Z = r.influence.sensors;
   const auto limits = plant_force_limits(*r.adj);
-  const auto d = design_shape_controller(ControllerKind::least_squares, Z / 3.0, Z, limits);
+  const auto d = design_shape_controller(ControllerKind::LeastSquares, Z / 3.0, Z, limits);
   EXPECT_NEAR(d.radius_on_truth, 2.0, 1e-9);
   EXPECT_NEAR(d.radius_on_model, 0.0, 1e-9);
   // LQR on the measured Z: the designer's radius is the truth's.
-  const auto lq = design_shape_controller(ControllerKind::lqr, Z, Z, limits);
+  const auto lq = design_shape_controller(ControllerKind::Lqr, Z, Z, limits);
   EXPECT_LT(lq.radius_on_truth, 1.0);
   EXPECT_DOUBLE_EQ(lq.radius_on_truth, lq.radius_on_model);
 }
 
 TEST(AdjustmentLoop, TruthFollowsTheLinearLoopTheory) {
   // With unlimited stroke the LQR loop on the truth is e(k) = (I - Z K)^k e(0) plus the plant's nonlinearity.
-  auto& r = rig(Stroke::unlimited);
+  auto& r = rig(Stroke::Unlimited);
   const Eigen::MatrixXd& Z = r.influence.sensors;
-  const auto lr = lqr_run(r, AdjustmentTarget::zero, 5);
+  const auto lr = lqr_run(r, AdjustmentTarget::Zero, 5);
   const auto& d = lr.design;
   const auto& run = lr.run;
   ASSERT_EQ(run.adjustments(), 5);
@@ -144,7 +143,7 @@ TEST(AdjustmentLoop, TruthFollowsTheLinearLoopTheory) {
 }
 
 TEST(AdjustmentLoop, LeastSquaresBoundIsReachedOnTheTruthAndNotBeaten) {
-  auto& r = rig(Stroke::unlimited);
+  auto& r = rig(Stroke::Unlimited);
   const auto initial = r.adj->apply(Eigen::VectorXd::Zero(8));
   const auto b = least_squares_bound(*r.adj, r.influence, initial);
   // The bound's forces applied to the truth give the predicted panel RMS to the linearisation tolerance
@@ -154,7 +153,7 @@ TEST(AdjustmentLoop, LeastSquaresBoundIsReachedOnTheTruthAndNotBeaten) {
   EXPECT_NEAR(rms(at.panel), b.rms_panel, 2e-3 * rms(initial.panel));
   // No controller does better over the panel than the least-squares optimum (same tolerance).
   const Eigen::MatrixXd& Z = r.influence.sensors;
-  auto d = design_shape_controller(ControllerKind::least_squares, Z, Z, plant_force_limits(*r.adj));
+  auto d = design_shape_controller(ControllerKind::LeastSquares, Z, Z, plant_force_limits(*r.adj));
   AdjustmentOptions o;
   o.max_steps = 3;
   const auto run = run_adjustment(*r.adj, *d.controller, o);
@@ -166,14 +165,14 @@ TEST(AdjustmentLoop, StrokeLimitsHoldOnTheTruth) {
   // Stacks of +-5 V about their bias cannot hold the equinox deformation: the unconstrained optimum needs more
   // voltage than their range, so the loop saturates and every applied voltage stays in the range (to the 1e-12
   // rounding the plant allows, 1e-9 V here).
-  auto& r = rig(Stroke::narrow);
+  auto& r = rig(Stroke::Narrow);
   const auto& piezo = r.plant->model().actuators[std::size_t(r.adj->set().actuators.front())].piezo;
   const double v_min = piezo.voltage_min, v_max = piezo.voltage_max;
   const auto initial = r.adj->apply(Eigen::VectorXd::Zero(8));
   const auto b = least_squares_bound(*r.adj, r.influence, initial);
   ASSERT_FALSE(b.within_voltage_limits);
   const Eigen::MatrixXd& Z = r.influence.sensors;
-  auto d = design_shape_controller(ControllerKind::lqr, Z, Z, plant_force_limits(*r.adj));
+  auto d = design_shape_controller(ControllerKind::Lqr, Z, Z, plant_force_limits(*r.adj));
   AdjustmentOptions o;
   o.max_steps = 3;
   const auto run = run_adjustment(*r.adj, *d.controller, o);
@@ -192,8 +191,8 @@ TEST(AdjustmentLoop, BestFitTargetFollowsTheSameLoopToAShiftedSetPoint) {
   // the error e = s - s_ref obeys the same loop e(k+1) = (I - Z K) e(k) as the zero target (same bound as in
   // TruthFollowsTheLinearLoopTheory, 5 theta |e0| with theta ~ 1e-3). The step-0 panel figure is the plate's own
   // best-fit rigid-body RMS (two paths to one fit and one equilibrium: 1e-9 covers the Newton tolerance).
-  auto& r = rig(Stroke::unlimited);
-  const auto lr = lqr_run(r, AdjustmentTarget::best_fit, 5);
+  auto& r = rig(Stroke::Unlimited);
+  const auto lr = lqr_run(r, AdjustmentTarget::BestFit, 5);
   const auto& run = lr.run;
   ASSERT_EQ(run.adjustments(), 5);
   const auto& model = r.plant->model();
@@ -205,7 +204,7 @@ TEST(AdjustmentLoop, BestFitTargetFollowsTheSameLoopToAShiftedSetPoint) {
   // Correcting the non-rigid part at the sensors does not make the panel about its best fit worse (up to the
   // same linearisation bound, here relative to the initial error at the sensors).
   EXPECT_LE(run.after().rms_panel_best_fit, run.before().rms_panel_best_fit + 5e-3 * run.before().rms_error);
-  const auto zero = lqr_run(r, AdjustmentTarget::zero, 5).run;
+  const auto zero = lqr_run(r, AdjustmentTarget::Zero, 5).run;
   std::printf("best-fit target: error %.3g -> %.3g um, panel about best fit %.4g -> %.4g um, max %.4g V (zero "
               "target %.4g V)\n", run.before().rms_error * 1e6, run.after().rms_error * 1e6,
               run.before().rms_panel_best_fit * 1e6, run.after().rms_panel_best_fit * 1e6,
@@ -213,13 +212,13 @@ TEST(AdjustmentLoop, BestFitTargetFollowsTheSameLoopToAShiftedSetPoint) {
 }
 
 TEST(AdjustmentLoop, NoiseIsDeterministicPerSeed) {
-  auto& r = rig(Stroke::unlimited);
+  auto& r = rig(Stroke::Unlimited);
   const Eigen::MatrixXd& Z = r.influence.sensors;
   AdjustmentOptions o;
   o.max_steps = 2;
   o.noise_rms_m = 1e-6;
   const auto run_with = [&](unsigned long long seed) {
-    auto d = design_shape_controller(ControllerKind::lqr, Z, Z, plant_force_limits(*r.adj));
+    auto d = design_shape_controller(ControllerKind::Lqr, Z, Z, plant_force_limits(*r.adj));
     o.noise_seed = seed;
     return run_adjustment(*r.adj, *d.controller, o);
   };
@@ -233,7 +232,7 @@ TEST(AdjustmentLoop, NoiseIsDeterministicPerSeed) {
 
 // The paper's experiment (Section 4): the LQR forces applied as nodal forces at the sensor nodes.
 TEST(AdjustmentNodal, ActuationIsTheNodalLoadCaseWithTheStacksAtTheirBias) {
-  auto& r = rig(Stroke::nodal);
+  auto& r = rig(Stroke::Nodal);
   const auto& model = r.plant->model();
   const auto& set = r.adj->set();
   // No stroke: no bound on the accumulated force, and the stacks keep their bias voltage whatever tau is.
@@ -260,8 +259,8 @@ TEST(AdjustmentNodal, ActuationIsTheNodalLoadCaseWithTheStacksAtTheirBias) {
 TEST(AdjustmentNodal, LqrOnTheMeasuredZMeetsThePapersReductionAtItsRadius) {
   // The loop is e(k) = (I - Z K)^k e(0) on the nodal Z. Linearisation: theta <= 100 N max|Z| / 1 m (the probe's
   // rotation, 5e-4 here) plus the thermal case's ~ 30 um / 1 m, so <= 1e-3; 8 steps accumulate <= 8 theta |e0|.
-  auto& r = rig(Stroke::nodal);
-  const auto lr = lqr_run(r, AdjustmentTarget::zero, 8);
+  auto& r = rig(Stroke::Nodal);
+  const auto lr = lqr_run(r, AdjustmentTarget::Zero, 8);
   ASSERT_EQ(lr.run.adjustments(), 8);
   ASSERT_LT(lr.design.radius_on_truth, 1.0);
   expect_linear_loop(lr.run, r.influence.sensors, lqr_of(lr.design).gain(), 8e-3);
@@ -276,25 +275,25 @@ TEST(AdjustmentNodal, LqrOnTheMeasuredZMeetsThePapersReductionAtItsRadius) {
 }
 
 TEST(AdjustmentNodal, PaperWeightsAreDesignedInThePapersUnits) {
-  auto& r = rig(Stroke::nodal);
+  auto& r = rig(Stroke::Nodal);
   const Eigen::MatrixXd& Z = r.influence.sensors;
   const auto& paper = paper_controller_data();
   ControllerSettings cs;
-  cs.lqr_weights = LqrWeights::paper;
+  cs.lqr_weights = LqrWeights::Paper;
   const auto limits = plant_force_limits(*r.adj);
   // The design is dlqr on Z in um/N with Q, R as printed; its gain in N/um is the controller's N/m times 1e-6
   // (one multiplication each way: round-off 1e-15 relative, 1e-12 allowed for the DARE's own).
-  const auto d = design_shape_controller(ControllerKind::lqr, Z, Z, limits, cs);
+  const auto d = design_shape_controller(ControllerKind::Lqr, Z, Z, limits, cs);
   const Eigen::MatrixXd K_um = lqr::dlqr_adjustment(Z * kPaperUmPerM, paper.Q, paper.R).K;
   EXPECT_LT((lqr_of(d).gain() / kPaperUmPerM - K_um).norm(), 1e-12 * K_um.norm());
   // The loop I - Z K is dimensionless: its radius is the same in um and N as in SI.
   EXPECT_NEAR(d.radius_on_truth, lqr::static_gain_loop_radius(Z * kPaperUmPerM, K_um), 1e-12);
   // On Table 1's Z the same design gives Table 3 only if Table 1 is in um/N: 7.6 % off there
   // (tests/lqr/paper_data_facts_test.cpp), 546 % and 99.9 % with the unit off by 1e3 either way; 10 % separates.
-  const auto t1 = design_shape_controller(ControllerKind::lqr, paper.Z / kPaperUmPerM, paper.Z / kPaperUmPerM, limits, cs);
+  const auto t1 = design_shape_controller(ControllerKind::Lqr, paper.Z / kPaperUmPerM, paper.Z / kPaperUmPerM, limits, cs);
   EXPECT_LT((lqr_of(t1).gain() / kPaperUmPerM - paper.K).norm(), 0.1 * paper.K.norm());
   // The paper's weights need its 8 nodes.
-  EXPECT_THROW(design_shape_controller(ControllerKind::lqr, Z.topLeftCorner(4, 4), Z.topLeftCorner(4, 4),
+  EXPECT_THROW(design_shape_controller(ControllerKind::Lqr, Z.topLeftCorner(4, 4), Z.topLeftCorner(4, 4),
                                        lqr::ActuatorLimits::unlimited(4), cs),
                ConfigError);
   // Run on the truth: the linear loop within the linearisation bound of the default-weights test (8 theta).
@@ -305,13 +304,13 @@ TEST(AdjustmentNodal, PaperWeightsAreDesignedInThePapersUnits) {
 }
 
 TEST(AdjustmentNodal, CampaignReportsThePrintedGainsRadiusAndRefusesADivergentLoop) {
-  auto& r = rig(Stroke::nodal);
+  auto& r = rig(Stroke::Nodal);
   AdjustmentCampaign campaign(*r.plant, *r.solver, r.base);
   AdjustmentCaseOptions o;
   o.loop.max_steps = 2;
   o.actuation = ActuatorLoad::Nodal;
   o.table3_gain = true;
-  const auto c = campaign.run("lower_left", ControllerKind::lqr, "measured", o);
+  const auto c = campaign.run("lower_left", ControllerKind::Lqr, "measured", o);
   // The radius is Table 3's K (N/um -> N/m) on the truth's nodal Z (the campaign's slice of the whole antenna's
   // measurement equals the set's own to the Newton tolerance; 1e-9 of a radius ~ 1 covers the eigenvalues).
   const auto& paper = paper_controller_data();
@@ -329,7 +328,7 @@ TEST(AdjustmentNodal, CampaignReportsThePrintedGainsRadiusAndRefusesADivergentLo
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("all has"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(campaign.run("all", ControllerKind::lqr, "measured", o), ConfigError);
+  EXPECT_THROW(campaign.run("all", ControllerKind::Lqr, "measured", o), ConfigError);
   o.table3_gain = false;
   EXPECT_THROW(check_model_key("table2"), ConfigError);
   EXPECT_NO_THROW(check_model_key("table1"));
@@ -340,4 +339,4 @@ TEST(AdjustmentNodal, CampaignReportsThePrintedGainsRadiusAndRefusesADivergentLo
 }
 
 }  // namespace
-}  // namespace rtb
+}  // namespace rtb::verify

@@ -10,14 +10,14 @@
 #include "core/spec_json.h"
 #include "verify/paper/paper_calibration.h"
 
-namespace rtb {
+namespace rtb::verify {
 namespace {
 
 class DefaultAntennaCalibration : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    plant_ = new TruthPlant(build_structure_model(default_antenna_spec()));
-    solver_ = new StaticSolver(*plant_);
+    plant_ = new bodies::TruthPlant(bodies::build_structure_model(default_antenna_spec()));
+    solver_ = new bodies::StaticSolver(*plant_);
     calibration_ = new PaperCalibration(paper_calibration(*plant_, *solver_, "lower_left", 5));
     std::printf("%s", calibration_markdown(*calibration_).c_str());
   }
@@ -28,12 +28,12 @@ class DefaultAntennaCalibration : public ::testing::Test {
   }
   static double ratio(const std::string& figure) { return calibration_->row(figure).ratio(); }
   static double rtb(const std::string& figure) { return calibration_->row(figure).rtb; }
-  static TruthPlant* plant_;
-  static StaticSolver* solver_;
+  static bodies::TruthPlant* plant_;
+  static bodies::StaticSolver* solver_;
   static PaperCalibration* calibration_;
 };
-TruthPlant* DefaultAntennaCalibration::plant_ = nullptr;
-StaticSolver* DefaultAntennaCalibration::solver_ = nullptr;
+bodies::TruthPlant* DefaultAntennaCalibration::plant_ = nullptr;
+bodies::StaticSolver* DefaultAntennaCalibration::solver_ = nullptr;
 PaperCalibration* DefaultAntennaCalibration::calibration_ = nullptr;
 
 TEST_F(DefaultAntennaCalibration, NodalInfluenceHasTable1sMagnitudeAndLayout) {
@@ -72,4 +72,4 @@ TEST(PaperCalibration, CorrelationIsPearsonsOverTheEntries) {
 }
 
 }  // namespace
-}  // namespace rtb
+}  // namespace rtb::verify

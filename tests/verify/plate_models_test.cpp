@@ -19,14 +19,14 @@
 #include "verify/paper/plate_comparison.h"
 #include "verify/paper/plate_models.h"
 
-namespace rtb {
+namespace rtb::verify {
 namespace {
 
 // One plant and the lower-left models for every test (the build takes a few seconds).
 struct LowerLeft {
   StructureSpec spec = load_spec_or_default("");
-  TruthPlant plant{build_structure_model(spec)};
-  StaticSolver solver{plant};
+  bodies::TruthPlant plant{bodies::build_structure_model(spec)};
+  bodies::StaticSolver solver{plant};
   PlateModels pm = build_plate_models(plant, solver, "lower_left", 40, std::nullopt);
 };
 LowerLeft& lower_left() {
@@ -97,13 +97,13 @@ TEST(PlateModelsValidation, ResidualCorrectedModalModelEqualsMeasuredToLinearisa
 // at the points (C and B against the node shapes, measured) carried through Lambda^-1.
 TEST(PlateModelsValidation, PaperModelOnASimplySupportedPlateAgreesWithinTruncationAndStiffnessError) {
   const auto spec = load_spec_or_default(std::string(RTB_SOURCE_DIR) + "/examples/validation/ss_plate_point.json");
-  TruthPlant plant(build_structure_model(spec));
-  StaticSolver solver(plant);
+  bodies::TruthPlant plant(bodies::build_structure_model(spec));
+  bodies::StaticSolver solver(plant);
   const auto& model = plant.model();
-  ModalOptions mo;
+  bodies::ModalOptions mo;
   mo.count = 16;
-  const auto modes = analyse_modes(plant, mo);
-  const PlateModeSet set = plate_mode_set(model, 0, modes, classify_plate_modes(model, 0, modes));
+  const auto modes = bodies::analyse_modes(plant, mo);
+  const PlateModeSet set = bodies::plate_mode_set(model, 0, modes, bodies::classify_plate_modes(model, 0, modes));
   // Nodes at a quarter-grid of the 1 m square (16 x 16 mesh: exact nodes).
   Eigen::MatrixX2d pts(4, 2);
   pts << 0.25, 0.25, 0.75, 0.25, 0.5, 0.5, 0.25, 0.75;
@@ -124,10 +124,10 @@ TEST(PlateModelsValidation, PaperModelOnASimplySupportedPlateAgreesWithinTruncat
   const int S = int(nodes.size());
   Eigen::MatrixXd Zs(S, S);
   for (int j = 0; j < S; ++j) {
-    ModelLoadCase lc = build_load_case(model, LoadCase{});
+    bodies::ModelLoadCase lc = bodies::build_load_case(model, LoadCase{});
     lc.name = "unit force";
     lc.loads.push_back({nodes[std::size_t(j)], Eigen::Vector3d::UnitZ(), Eigen::Vector3d::Zero()});
-    const auto r = linear_response(plant, solver, lc);
+    const auto r = bodies::linear_response(plant, solver, lc);
     for (int i = 0; i < S; ++i) Zs(i, j) = r.translations(nodes[std::size_t(i)], 2);
   }
   // Lambda, the node shapes at the points (sampled exactly: the points are nodes) and the paper's fitted ones.
@@ -180,4 +180,4 @@ TEST(PlateModelsValidation, ComparisonOfLowerLeftHasTheIssueKeysAndNoNaN) {
 }
 
 }  // namespace
-}  // namespace rtb
+}  // namespace rtb::verify

@@ -14,7 +14,7 @@
 #include "verify/report/deployment_frames.h"
 #include "verify/report/report_plots.h"
 
-namespace rtb {
+namespace rtb::verify {
 namespace {
 
 namespace fs = std::filesystem;
@@ -35,16 +35,16 @@ SurfaceMesh square(double x0) {
 
 // A synthetic run: plate 0 fixed, plate 1 folding about the y axis through the origin from pi (stowed, on top
 // of plate 0) to 0 (deployed) over 2 s, sampled every 0.1 s.
-DeploymentResult synthetic_run() {
-  DeploymentResult r;
+bodies::DeploymentResult synthetic_run() {
+  bodies::DeploymentResult r;
   for (int k = 0; k <= 20; ++k) {
     const double t = 0.1 * k, angle = kPi * (1 - t / 2);
     r.time.push_back(t);
-    RigidPose wing;
+    bodies::RigidPose wing;
     wing.rotation = Eigen::AngleAxisd(-angle, Eigen::Vector3d::UnitY()).toRotationMatrix();
-    r.plate_poses.push_back({RigidPose{}, wing});
+    r.plate_poses.push_back({bodies::RigidPose{}, wing});
   }
-  DeployedHinge h;
+  bodies::DeployedHinge h;
   h.name = "h";
   h.lock_time = 1.5;
   r.hinges.push_back(h);
@@ -68,7 +68,7 @@ TEST(ReportFrames, SceneMovesEachPlateByItsPose) {
     EXPECT_NEAR(s.surfaces[1].mesh.nodes(n, 1), meshes[1].nodes(n, 1), 1e-15);
     EXPECT_NEAR(s.surfaces[1].mesh.nodes(n, 2), 0.0, 1e-15);
   }
-  EXPECT_THROW(deployment_scene(meshes, {RigidPose{}}), ConfigError);
+  EXPECT_THROW(deployment_scene(meshes, {bodies::RigidPose{}}), ConfigError);
 }
 
 TEST(ReportFrames, SamplesAreTheNearestToEvenlySpacedTimes) {
@@ -92,8 +92,8 @@ TEST(ReportFrames, FixedCameraFramesEveryFrame) {
   std::vector<render::Scene> scenes;
   for (std::size_t k : {0u, 10u, 20u}) scenes.push_back(deployment_scene(meshes, r.plate_poses[k]));
   render::SnapshotOptions o;
-  o.camera = render::camera_preset(render::CameraPreset::front);  // looking along +y: x right, z up
-  const auto c = fixed_camera(scenes, render::CameraPreset::front, o);
+  o.camera = render::camera_preset(render::CameraPreset::Front);  // looking along +y: x right, z up
+  const auto c = fixed_camera(scenes, render::CameraPreset::Front, o);
   EXPECT_FALSE(c.fit_to_bounds);
   // Over the three frames x spans [-1, 1] and z [0, 1] (the half-folded wing stands upright at t = 1 s).
   // The fitted view is centred on the box, grown by the 6 % margins; its half height is at least half the z
@@ -192,4 +192,4 @@ TEST(ReportPlots, ConvergencePlotLeavesOutExactPointsOnItsLogAxis) {
 }
 
 }  // namespace
-}  // namespace rtb
+}  // namespace rtb::verify

@@ -19,7 +19,7 @@
 #include "verify/surface/surface_motion_fit.h"
 #include "verify/surface/tributary_area.h"
 
-namespace rtb {
+namespace rtb::verify {
 namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
@@ -39,17 +39,17 @@ PlateSpec rectangle(const std::string& name, double x0, double y0, double x1, do
 }
 
 // Plates on a common surface (flat when `focal` is 0), no supports: the model is only the geometry here.
-StructureModel structure(const std::vector<PlateSpec>& plates, double focal) {
+bodies::StructureModel structure(const std::vector<PlateSpec>& plates, double focal) {
   StructureSpec s;
   s.name = "surface-error-test";
   s.plate_materials["m"] = test::reference_sandwich();
   if (focal > 0) s.surface.focal_length = focal;
   s.plates = plates;
-  return build_structure_model(s);
+  return bodies::build_structure_model(s);
 }
 
 // The linearised rigid displacement t + theta x (r - c) of every node.
-Eigen::MatrixX3d rigid_field(const StructureModel& m, const Eigen::Vector3d& t, const Eigen::Vector3d& theta,
+Eigen::MatrixX3d rigid_field(const bodies::StructureModel& m, const Eigen::Vector3d& t, const Eigen::Vector3d& theta,
                              const Eigen::Vector3d& c) {
   Eigen::MatrixX3d u(Eigen::Index(m.nodes.size()), 3);
   for (std::size_t i = 0; i < m.nodes.size(); ++i) u.row(Eigen::Index(i)) = (t + theta.cross(m.nodes[i].position - c)).transpose();
@@ -57,7 +57,7 @@ Eigen::MatrixX3d rigid_field(const StructureModel& m, const Eigen::Vector3d& t, 
 }
 
 // The axial displacement of the paraboloid z = rho^2 / (4F) when F changes by dF.
-Eigen::MatrixX3d focal_field(const StructureModel& m, double F, double dF) {
+Eigen::MatrixX3d focal_field(const bodies::StructureModel& m, double F, double dF) {
   Eigen::MatrixX3d u = Eigen::MatrixX3d::Zero(Eigen::Index(m.nodes.size()), 3);
   for (std::size_t i = 0; i < m.nodes.size(); ++i) {
     const auto& r = m.nodes[i].position;
@@ -162,7 +162,7 @@ TEST(PlateSurfaceError, RigidMotionOfACurvedPlateIsRemoved) {
 }
 
 // Two plates side by side, symmetric about x = 0 and y = 0 on an F = 1.5 m paraboloid.
-StructureModel symmetric_antenna() {
+bodies::StructureModel symmetric_antenna() {
   return structure({rectangle("left", -1.0, -0.6, 0.0, 0.6, 6, 6), rectangle("right", 0.0, -0.6, 1.0, 0.6, 6, 6)}, 1.5);
 }
 
@@ -273,4 +273,4 @@ TEST(SurfaceMotionFit, BadInputsAreRefused) {
 }
 
 }  // namespace
-}  // namespace rtb
+}  // namespace rtb::verify

@@ -17,13 +17,13 @@
 #include "verify/thermal/thermal_load.h"
 #include "../bodies/test_structures.h"
 
-namespace rtb {
+namespace rtb::verify {
 namespace {
 
 constexpr double kTref = 293.15;
 
 // A field with the same front and back temperature at every node of every plate, and `member` for all members.
-thermal::ThermalField uniform_field(const StructureModel& m, double front, double back, double member) {
+thermal::ThermalField uniform_field(const bodies::StructureModel& m, double front, double back, double member) {
   thermal::ThermalField f;
   for (const auto& mesh : m.plate_meshes) {
     thermal::PlateTemperatureField p;
@@ -39,7 +39,7 @@ thermal::ThermalField uniform_field(const StructureModel& m, double front, doubl
 
 // Least-squares fit w = c0 + c1 x + c2 y + kx x^2/2 + ky y^2/2 + kxy x y of plate 0's z displacement over its
 // nodes (as in plant_validation_test.cpp); `residual`: |A c - w| / |w|.
-Eigen::VectorXd quadratic_fit(const StructureModel& model, const Eigen::MatrixX3d& u, double* residual = nullptr) {
+Eigen::VectorXd quadratic_fit(const bodies::StructureModel& model, const Eigen::MatrixX3d& u, double* residual = nullptr) {
   const auto& mesh = model.plate_meshes[0];
   Eigen::MatrixXd A(mesh.nodes.rows(), 6);
   Eigen::VectorXd w(mesh.nodes.rows());
@@ -54,8 +54,8 @@ Eigen::VectorXd quadratic_fit(const StructureModel& model, const Eigen::MatrixX3
 }
 
 struct PlateRun {
-  StructureModel model;
-  StaticResult result;
+  bodies::StructureModel model;
+  bodies::StaticResult result;
   Eigen::Vector3d curvature = Eigen::Vector3d::Zero();  // kx, ky, kxy of the quadratic fit of w
   double fit_residual = 0;                              // |A c - w| / |w|
 };
@@ -66,10 +66,10 @@ PlateRun solve_plate(const PlateMaterial& material, double front, double back, b
   if (distorted) spec.plates[0].corners[2] = Eigen::Vector2d(0.8, 1.1);
   test::add_determinate_supports(spec, a, b);
   PlateRun r;
-  r.model = build_structure_model(spec);
+  r.model = bodies::build_structure_model(spec);
   const auto load = thermal_load_case(r.model, uniform_field(r.model, front, back, kTref), kTref, "field");
-  TruthPlant plant(r.model);
-  StaticSolver solver(plant);
+  bodies::TruthPlant plant(r.model);
+  bodies::StaticSolver solver(plant);
   r.result = solver.solve(load);
   const Eigen::VectorXd c = quadratic_fit(r.model, r.result.displacement, &r.fit_residual);
   r.curvature = c.tail<3>();
@@ -164,11 +164,11 @@ TEST(ThermalLoadValidation, SoakedFreeBeamExpandsFreely) {
   b.elements = 4;
   b.start_fix = test::fix(true, true, true, true, true, true);
   s.beams = {b};
-  const auto model = build_structure_model(s);
+  const auto model = bodies::build_structure_model(s);
   const double dT = 10;
   const auto load = thermal_load_case(model, uniform_field(model, kTref, kTref, kTref + dT), kTref, "soak");
-  TruthPlant plant(model);
-  StaticSolver solver(plant);
+  bodies::TruthPlant plant(model);
+  bodies::StaticSolver solver(plant);
   const auto r = solver.solve(load);
   const int tip = model.beam_end_nodes[0][1];
   const Eigen::Vector3d expected = steel.cte * dT * (b.end - b.start);
@@ -193,15 +193,15 @@ TEST(ThermalLoadValidation, NoonFieldOfFlatPlateGivesItsCurvatureAndExpansion) {
   th.truss = th.back;
   th.core_source = "test values";
   spec.thermal = th;
-  const auto model = build_structure_model(spec);
+  const auto model = bodies::build_structure_model(spec);
   const auto tcase = make_thermal_case(model);
   const auto field = thermal::steady_state_field(tcase, 12.0);
   const auto& f = field.plates[0];
   const double dT = f.front[0] - f.back[0], rise = 0.5 * (f.front[0] + f.back[0]) - kTref;
   ASSERT_LT(dT, -1.0);  // the sunlit back is the hotter face at noon
   const auto load = thermal_load_case(model, field, stress_free_temperature(model, tcase), "noon");
-  TruthPlant plant(model);
-  StaticSolver solver(plant);
+  bodies::TruthPlant plant(model);
+  bodies::StaticSolver solver(plant);
   const auto r = solver.solve(load);
   const Eigen::VectorXd c = quadratic_fit(model, r.displacement);
   const auto& mat = spec.plate_materials.at("m");
@@ -230,7 +230,7 @@ TEST(ThermalLoadValidation, EveryPartCoolsThroughTheEquinoxEclipse) {
   // docs/thermal.md). Inside it the sun and albedo are gone and only Earth IR remains, below what any part
   // absorbed just before, so every plate node's mean temperature and every member's must fall from shadow entry
   // to exit: a strict ordering that an error in the hour, the shadow or the coupling's signs breaks.
-  const auto model = build_structure_model(default_antenna_spec());
+  const auto model = bodies::build_structure_model(default_antenna_spec());
   const auto window = thermal::eclipse_of(make_thermal_case(model));
   ASSERT_TRUE(window.exists);
   ASSERT_NEAR(window.duration_hours() * 60, 69.6, 0.1);
@@ -250,7 +250,7 @@ TEST(ThermalLoadValidation, ThermalCaseFollowsDescription) {
   // The default antenna's "thermal" section reaches the thermal case: an MLI back is the exact reduction
   // alpha = eps* alpha_o / (eps_o + eps*) (surface_optics.h), members radiate like a tube of the box's
   // perimeter (4 b / pi) and store rho A c.
-  const auto model = build_structure_model(default_antenna_spec());
+  const auto model = bodies::build_structure_model(default_antenna_spec());
   const auto c = make_thermal_case(model);
   ASSERT_EQ(c.plates.size(), model.plate_meshes.size());
   ASSERT_EQ(c.truss.size(), model.spec.truss_members.size());
@@ -279,4 +279,4 @@ TEST(ThermalLoadValidation, ThermalSectionIsStrict) {
 }
 
 }  // namespace
-}  // namespace rtb
+}  // namespace rtb::verify

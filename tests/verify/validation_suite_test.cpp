@@ -8,7 +8,7 @@
 
 #include "verify/validation/validation_suite.h"
 
-namespace rtb {
+namespace rtb::verify {
 namespace {
 
 TEST(ValidationSuite, EveryReportedCaseIsWithinItsBound) {
@@ -23,4 +23,4 @@ TEST(ValidationSuite, EveryReportedCaseIsWithinItsBound) {
 }
 
 }  // namespace
-}  // namespace rtb
+}  // namespace rtb::verify

@@ -8,9 +8,10 @@
 #include "core/error.h"
 #include "lqr/loop_radius.h"
 #include "verify/paper/paper_data.h"
-#include "verify/report/report_format.h"
+#include "core/number_format.h"
+#include "core/rms.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 namespace {
 
@@ -41,7 +42,7 @@ void check_paper_set(const AdjustmentSet& set, const std::string& what) {
 
 }  // namespace
 
-AdjustmentCampaign::AdjustmentCampaign(TruthPlant& plant, StaticSolver& solver, ModelLoadCase base)
+AdjustmentCampaign::AdjustmentCampaign(bodies::TruthPlant& plant, bodies::StaticSolver& solver, bodies::ModelLoadCase base)
     : plant_(plant), solver_(solver), base_(std::move(base)) {}
 
 MeasuredInfluence AdjustmentCampaign::influence(const AdjustmentSet& set, ActuatorLoad actuation) {
@@ -100,7 +101,7 @@ AdjustmentCase AdjustmentCampaign::run(const std::string& set_name, ControllerKi
   c.weights = lqr_weights_key(o.design.lqr_weights);
   c.gain = o.table3_gain ? "table3" : "design";
   c.target = o.loop.target;
-  if (o.table3_gain && kind != ControllerKind::lqr)
+  if (o.table3_gain && kind != ControllerKind::Lqr)
     throw ConfigError("gain table3 is the paper's LQR gain: it needs controller lqr, not " + c.controller);
   if (o.table3_gain) check_paper_set(set, "gain table3 (Table 3's printed K, N/um)");
   const Eigen::MatrixXd Zm = model_z(set, model, o.mode_count, o.actuation);
@@ -110,7 +111,7 @@ AdjustmentCase AdjustmentCampaign::run(const std::string& set_name, ControllerKi
   const auto& paper = paper_controller_data();
   // The printed gain's own loop, on the printed Z it was designed for (Table 1, both in the paper's units).
   const std::string table3_note = o.table3_gain ? "Table 3's printed K [N/um] as U = -K X (X in um); radius " +
-                                                      report::fmt(lqr::static_gain_loop_radius(paper.Z, paper.K), 4) +
+                                                      format_number(lqr::static_gain_loop_radius(paper.Z, paper.K), 4) +
                                                       " on Table 1's Z"
                                                 : "";
   auto design = o.table3_gain ? fixed_gain_controller(paper.K * kPaperUmPerM, Zm, inf.sensors, limits, table3_note)
@@ -122,7 +123,7 @@ AdjustmentCase AdjustmentCampaign::run(const std::string& set_name, ControllerKi
     c.refused = true;
     c.refusal = "the loop of " + c.controller + (o.table3_gain ? " with Table 3's printed gain" : " designed on the " + model + " model") +
                 " (" + c.actuation + " actuation) has spectral radius " +
-                report::fmt(design.radius_on_truth, 4) + " >= 1 with the truth plant's measured Z of " + set.label +
+                format_number(design.radius_on_truth, 4) + " >= 1 with the truth plant's measured Z of " + set.label +
                 ": it would diverge (pass --force to run it anyway)";
     c.bound = least_squares_bound(plant, inf, plant.apply(Eigen::VectorXd::Zero(Eigen::Index(set.actuators.size()))));
     return c;
@@ -180,7 +181,7 @@ nlohmann::json adjustment_json(const AdjustmentCase& c) {
   return j;
 }
 
-std::string sensor_history_csv(const AdjustmentCase& c, const StructureModel& model, const AdjustmentSet& set) {
+std::string sensor_history_csv(const AdjustmentCase& c, const bodies::StructureModel& model, const AdjustmentSet& set) {
   std::ostringstream s;
   s << "k";
   for (int a : set.actuators) s << "," << model.actuators[a].name << "_um";
@@ -195,7 +196,7 @@ std::string sensor_history_csv(const AdjustmentCase& c, const StructureModel& mo
   return s.str();
 }
 
-std::string panel_history_csv(const AdjustmentCase& c, const StructureModel& model, const AdjustmentSet& set) {
+std::string panel_history_csv(const AdjustmentCase& c, const bodies::StructureModel& model, const AdjustmentSet& set) {
   std::ostringstream s;
   s << "node,x_m,y_m";
   for (const auto& st : c.run.steps) s << ",k" << st.k << "_um";
@@ -216,9 +217,9 @@ std::string adjustment_markdown_table(const std::vector<AdjustmentCase>& cases) 
        "after [um] | LSQ panel bound [um] | max V | saturated |\n"
        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : cases) {
-    s << "| " << c.set << " | " << c.controller << " | " << c.model << " | " << report::fmt(c.radius_on_truth, 6) << " | ";
+    s << "| " << c.set << " | " << c.controller << " | " << c.model << " | " << format_number(c.radius_on_truth, 6) << " | ";
     if (c.refused) {
-      s << "refused (diverges) | | | | | | | | " << report::fmt(c.bound.rms_panel * 1e6) << " | | |\n";
+      s << "refused (diverges) | | | | | | | | " << format_number(c.bound.rms_panel * 1e6) << " | | |\n";
       continue;
     }
     const auto& r = c.run;
@@ -228,14 +229,14 @@ std::string adjustment_markdown_table(const std::vector<AdjustmentCase>& cases) 
       vmax = std::max(vmax, st.max_abs_voltage);
       saturated += st.saturated ? 1 : 0;
     }
-    s << r.adjustments() << " | " << report::fmt(r.before().rms_nodes * 1e6) << " | " << report::fmt(r.after().rms_nodes * 1e6)
-      << " | " << pct(r.before().rms_nodes, r.after().rms_nodes) << " | " << report::fmt(r.before().rms_panel * 1e6) << " | "
-      << report::fmt(r.after().rms_panel * 1e6) << " | " << pct(r.before().rms_panel, r.after().rms_panel) << " | "
-      << report::fmt(r.before().rms_panel_best_fit * 1e6) << " -> " << report::fmt(r.after().rms_panel_best_fit * 1e6)
-      << " | " << report::fmt(c.bound.rms_panel * 1e6) << " | " << report::fmt(vmax) << " | " << saturated << " of " << r.adjustments()
+    s << r.adjustments() << " | " << format_number(r.before().rms_nodes * 1e6) << " | " << format_number(r.after().rms_nodes * 1e6)
+      << " | " << pct(r.before().rms_nodes, r.after().rms_nodes) << " | " << format_number(r.before().rms_panel * 1e6) << " | "
+      << format_number(r.after().rms_panel * 1e6) << " | " << pct(r.before().rms_panel, r.after().rms_panel) << " | "
+      << format_number(r.before().rms_panel_best_fit * 1e6) << " -> " << format_number(r.after().rms_panel_best_fit * 1e6)
+      << " | " << format_number(c.bound.rms_panel * 1e6) << " | " << format_number(vmax) << " | " << saturated << " of " << r.adjustments()
       << " |\n";
   }
   return s.str();
 }
 
-}  // namespace rtb
+}  // namespace rtb::verify

@@ -21,7 +21,7 @@
 #include "verify/paper/plate_models.h"
 #include "verify/adjustment/shape_controller_design.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 // "paper", "modal", "modal_pair", "modal_residual", "measured" or "table1"; throws ConfigError otherwise.
 void check_model_key(const std::string& key);
@@ -38,7 +38,7 @@ struct AdjustmentCaseOptions {
 struct AdjustmentCase {
   std::string set, controller, model;
   std::string actuation = "stack", weights = "default", gain = "design";
-  AdjustmentTarget target = AdjustmentTarget::zero;
+  AdjustmentTarget target = AdjustmentTarget::Zero;
   bool refused = false;
   std::string refusal;            // why it was not run
   double radius_on_model = 0, radius_on_truth = 0;
@@ -50,7 +50,7 @@ struct AdjustmentCase {
 class AdjustmentCampaign {
  public:
   // `base`: the initial deformation load (the equinox thermal case by default, verify/thermal/thermal_load.h).
-  AdjustmentCampaign(TruthPlant& plant, StaticSolver& solver, ModelLoadCase base);
+  AdjustmentCampaign(bodies::TruthPlant& plant, bodies::StaticSolver& solver, bodies::ModelLoadCase base);
 
   AdjustmentCase run(const std::string& set, ControllerKind controller, const std::string& model,
                      const AdjustmentCaseOptions& options);
@@ -62,12 +62,12 @@ class AdjustmentCampaign {
   // are the nodal ones. "table1" throws ConfigError unless the set has the paper's 8 actuators.
   Eigen::MatrixXd model_z(const AdjustmentSet& set, const std::string& model, int mode_count,
                           ActuatorLoad actuation = ActuatorLoad::Stack);
-  const ModelLoadCase& base() const { return base_; }
+  const bodies::ModelLoadCase& base() const { return base_; }
 
  private:
-  TruthPlant& plant_;
-  StaticSolver& solver_;
-  ModelLoadCase base_;
+  bodies::TruthPlant& plant_;
+  bodies::StaticSolver& solver_;
+  bodies::ModelLoadCase base_;
   std::optional<AdjustmentSet> all_;
   std::map<ActuatorLoad, MeasuredInfluence> all_influence_;
   std::map<std::string, PlateModels> plate_models_;
@@ -83,12 +83,12 @@ class AdjustmentCampaign {
 nlohmann::json adjustment_json(const AdjustmentCase& c);
 
 // Figure 7 as CSV: step k, then the normal displacement [um] of each sensor node (header: actuator names).
-std::string sensor_history_csv(const AdjustmentCase& c, const StructureModel& model, const AdjustmentSet& set);
+std::string sensor_history_csv(const AdjustmentCase& c, const bodies::StructureModel& model, const AdjustmentSet& set);
 // Every panel node per step: node label, x, y [m], then the normal displacement [um] at each step.
-std::string panel_history_csv(const AdjustmentCase& c, const StructureModel& model, const AdjustmentSet& set);
+std::string panel_history_csv(const AdjustmentCase& c, const bodies::StructureModel& model, const AdjustmentSet& set);
 // One Markdown table row per case: set, controller, model, radius, adjustments, RMS before/after at the nodes and
 // over the panel with reductions, the panel about its best-fit rigid body before and after, max voltage,
 // saturation, least-squares panel bound.
 std::string adjustment_markdown_table(const std::vector<AdjustmentCase>& cases);
 
-}  // namespace rtb
+}  // namespace rtb::verify

@@ -1,4 +1,5 @@
 // The adjustment loop on the truth plant (see adjustment_loop.h).
+#include "core/rms.h"
 #include "verify/adjustment/adjustment_loop.h"
 
 #include <Eigen/QR>
@@ -10,11 +11,9 @@
 #include "verify/surface/panel_best_fit.h"
 #include "verify/surface/ruze_loss.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 namespace {
-
-double rms(const Eigen::VectorXd& v) { return v.size() ? std::sqrt(v.squaredNorm() / double(v.size())) : 0.0; }
 
 // `reference`: the sensors' target displacement (zero, or the initial panel's best-fit rigid body).
 AdjustmentStep make_step(int k, const PlantMeasurement& m, const PanelBestFit& fit, const Eigen::VectorXd& reference,
@@ -37,13 +36,13 @@ AdjustmentStep make_step(int k, const PlantMeasurement& m, const PanelBestFit& f
 }  // namespace
 
 AdjustmentTarget parse_adjustment_target(const std::string& key) {
-  if (key == "zero") return AdjustmentTarget::zero;
-  if (key == "best-fit") return AdjustmentTarget::best_fit;
+  if (key == "zero") return AdjustmentTarget::Zero;
+  if (key == "best-fit") return AdjustmentTarget::BestFit;
   throw ConfigError("adjustment target '" + key + "' is not known (use zero or best-fit)");
 }
 
 std::string adjustment_target_key(AdjustmentTarget target) {
-  return target == AdjustmentTarget::zero ? "zero" : "best-fit";
+  return target == AdjustmentTarget::Zero ? "zero" : "best-fit";
 }
 
 lqr::ActuatorLimits plant_force_limits(const AdjustmentPlant& plant) {
@@ -80,7 +79,7 @@ AdjustmentRun run_adjustment(AdjustmentPlant& plant, lqr::Controller& controller
   run.target = o.target;
   auto m = plant.apply(Eigen::VectorXd::Zero(S));
   const Eigen::VectorXd reference =
-      o.target == AdjustmentTarget::zero ? Eigen::VectorXd::Zero(S) : Eigen::VectorXd(fit.at_sensors(m.panel));
+      o.target == AdjustmentTarget::Zero ? Eigen::VectorXd::Zero(S) : Eigen::VectorXd(fit.at_sensors(m.panel));
   run.steps.push_back(make_step(0, m, fit, reference, o, false));
   for (int k = 1; k <= o.max_steps; ++k) {
     if (run.steps.back().rms_error < o.tolerance_m) break;
@@ -109,4 +108,4 @@ LeastSquaresBound least_squares_bound(const AdjustmentPlant& plant, const Measur
   return b;
 }
 
-}  // namespace rtb
+}  // namespace rtb::verify

@@ -22,16 +22,16 @@
 #include "lqr/controller.h"
 #include "verify/adjustment/adjustment_plant.h"
 
-namespace rtb {
+namespace rtb::verify {
 
-enum class AdjustmentTarget { zero, best_fit };
+enum class AdjustmentTarget { Zero, BestFit };
 
 // "zero" or "best-fit"; throws ConfigError naming the accepted keys otherwise.
 AdjustmentTarget parse_adjustment_target(const std::string& key);
 std::string adjustment_target_key(AdjustmentTarget target);
 
 struct AdjustmentOptions {
-  AdjustmentTarget target = AdjustmentTarget::zero;
+  AdjustmentTarget target = AdjustmentTarget::Zero;
   int max_steps = 8;                // the paper: "5-8 adjustments"
   double tolerance_m = 0;           // stop once the RMS of the controller's error is below this [m] (0: every step)
   double noise_rms_m = 0;           // Gaussian measurement noise per sensor [m]
@@ -53,7 +53,7 @@ struct AdjustmentStep {
 
 struct AdjustmentRun {
   std::string set, controller, model;
-  AdjustmentTarget target = AdjustmentTarget::zero;
+  AdjustmentTarget target = AdjustmentTarget::Zero;
   double radius_on_truth = 0;       // loop spectral radius with the measured Z (< 1 converges)
   std::vector<AdjustmentStep> steps;
   int adjustments() const { return int(steps.size()) - 1; }
@@ -80,4 +80,4 @@ LeastSquaresBound least_squares_bound(const AdjustmentPlant& plant, const Measur
 // the stacks' voltage range (Eq. 16); none for nodal actuation.
 lqr::ActuatorLimits plant_force_limits(const AdjustmentPlant& plant);
 
-}  // namespace rtb
+}  // namespace rtb::verify

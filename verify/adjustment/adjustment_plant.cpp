@@ -9,9 +9,9 @@
 #include "core/error.h"
 #include "verify/surface/surface_error.h"
 
-namespace rtb {
+namespace rtb::verify {
 
-AdjustmentSet adjustment_set(const StructureModel& model, const std::string& name) {
+AdjustmentSet adjustment_set(const bodies::StructureModel& model, const std::string& name) {
   AdjustmentSet s;
   s.label = name;
   if (name == "all") {
@@ -73,8 +73,8 @@ MeasuredInfluence slice_influence(const MeasuredInfluence& full, const Adjustmen
   return out;
 }
 
-AdjustmentPlant::AdjustmentPlant(StaticSolver& solver, const StructureModel& model, AdjustmentSet set,
-                                 ModelLoadCase base, ActuatorLoad actuation)
+AdjustmentPlant::AdjustmentPlant(bodies::StaticSolver& solver, const bodies::StructureModel& model, AdjustmentSet set,
+                                 bodies::ModelLoadCase base, ActuatorLoad actuation)
     : solver_(solver), model_(model), set_(std::move(set)), base_(std::move(base)), actuation_(actuation) {
   if (base_.actuator_voltage.size() != Eigen::Index(model_.actuators.size()))
     throw ModelError("adjustment: the base load '" + base_.name + "' has " +
@@ -119,7 +119,7 @@ Eigen::VectorXd AdjustmentPlant::force_bound(bool upper) const {
 
 namespace {
 
-void check_no_clamps(const StaticResult& r) {
+void check_no_clamps(const bodies::StaticResult& r) {
   if (!r.clamps.empty()) {
     throw ModelError("adjustment: actuator " + r.clamps[0].actuator + " was commanded " +
                      std::to_string(r.clamps[0].commanded) + " V, outside its range; the controller's limits "
@@ -129,19 +129,19 @@ void check_no_clamps(const StaticResult& r) {
 
 }  // namespace
 
-StaticResult AdjustmentPlant::equilibrium(const Eigen::VectorXd& tau) {
+bodies::StaticResult AdjustmentPlant::equilibrium(const Eigen::VectorXd& tau) {
   auto r = solver_.solve(load_for(tau));
   check_no_clamps(r);
   return r;
 }
 
-PlantMeasurement AdjustmentPlant::solve(const ModelLoadCase& load) {
+PlantMeasurement AdjustmentPlant::solve(const bodies::ModelLoadCase& load) {
   const auto r = solver_.solve(load);
   check_no_clamps(r);
   return measure(r);
 }
 
-PlantMeasurement AdjustmentPlant::measure(const StaticResult& r) const {
+PlantMeasurement AdjustmentPlant::measure(const bodies::StaticResult& r) const {
   PlantMeasurement m;
   m.newton_iterations = r.iterations;
   m.sensors.resize(Eigen::Index(set_.sensor_nodes.size()));
@@ -156,14 +156,14 @@ PlantMeasurement AdjustmentPlant::measure(const StaticResult& r) const {
   return m;
 }
 
-ModelLoadCase AdjustmentPlant::load_for(const Eigen::VectorXd& tau) const { return actuate(base_, tau); }
+bodies::ModelLoadCase AdjustmentPlant::load_for(const Eigen::VectorXd& tau) const { return actuate(base_, tau); }
 
-ModelLoadCase AdjustmentPlant::actuate(const ModelLoadCase& base, const Eigen::VectorXd& tau) const {
+bodies::ModelLoadCase AdjustmentPlant::actuate(const bodies::ModelLoadCase& base, const Eigen::VectorXd& tau) const {
   if (tau.size() != Eigen::Index(set_.actuators.size()))
     throw ModelError("adjustment: " + std::to_string(tau.size()) + " actuator forces for " +
                      std::to_string(set_.actuators.size()) + " actuators of " + set_.label);
   if (!tau.allFinite()) throw SolverError("adjustment: the controller commanded a non-finite force on " + set_.label);
-  ModelLoadCase load = base;
+  bodies::ModelLoadCase load = base;
   if (actuation_ == ActuatorLoad::Nodal) {
     const auto nodal = actuator_load_case(model_, set_.actuators, tau, ActuatorLoad::Nodal, base.name);
     load.loads.insert(load.loads.end(), nodal.loads.begin(), nodal.loads.end());
@@ -192,16 +192,16 @@ MeasuredInfluence AdjustmentPlant::measure_influence(double probe) {
   MeasuredInfluence inf;
   inf.sensors.resize(Eigen::Index(set_.sensor_nodes.size()), S);
   inf.panel.resize(Eigen::Index(set_.panel_nodes.size()), S);
-  ModelLoadCase zero = base_;
+  bodies::ModelLoadCase zero = base_;
   zero.loads.clear();
   zero.node_dT_mean.setZero();
   zero.node_dT_diff.setZero();
   zero.beam_dT.setZero();
-  zero.actuator_voltage = bias_voltages(model_);
+  zero.actuator_voltage = bodies::bias_voltages(model_);
   for (Eigen::Index j = 0; j < S; ++j) {
     Eigen::VectorXd tau = Eigen::VectorXd::Zero(S);
     tau[j] = probe;
-    ModelLoadCase load = actuate(zero, tau);
+    bodies::ModelLoadCase load = actuate(zero, tau);
     load.name = "influence of " + model_.actuators[set_.actuators[std::size_t(j)]].name;
     const auto m = solve(load);
     inf.sensors.col(j) = m.sensors / probe;
@@ -218,4 +218,4 @@ ActuatorLoad parse_actuation(const std::string& key) {
 
 std::string actuation_key(ActuatorLoad actuation) { return actuation == ActuatorLoad::Nodal ? "nodal" : "stack"; }
 
-}  // namespace rtb
+}  // namespace rtb::verify

@@ -19,7 +19,7 @@
 #include "bodies/structure_model.h"
 #include "verify/paper/plate_models.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 struct AdjustmentSet {
   std::string label;               // a plate's name, or "all"
@@ -31,7 +31,7 @@ struct AdjustmentSet {
 
 // The actuators of plate `name`, or of the whole antenna for "all". Throws ConfigError for an unknown plate
 // (naming the plates there are) or a plate without actuators.
-AdjustmentSet adjustment_set(const StructureModel& model, const std::string& name);
+AdjustmentSet adjustment_set(const bodies::StructureModel& model, const std::string& name);
 
 struct PlantMeasurement {
   Eigen::VectorXd sensors;    // normal displacement at the sensor nodes [m]
@@ -60,14 +60,14 @@ class AdjustmentPlant {
  public:
   // `base`: the load that stays applied (the actuators of the set must be at their bias voltage in it).
   // `actuation`: stack (voltages, Eq. 16) or nodal (external normal forces at the sensor nodes).
-  AdjustmentPlant(StaticSolver& solver, const StructureModel& model, AdjustmentSet set, ModelLoadCase base,
+  AdjustmentPlant(bodies::StaticSolver& solver, const bodies::StructureModel& model, AdjustmentSet set, bodies::ModelLoadCase base,
                   ActuatorLoad actuation = ActuatorLoad::Stack);
 
   // Equilibrium under the base load and total blocked forces `tau` [N] over the bias (one per actuator of the set).
   // Throws ModelError if a voltage falls outside the stack's range (the controller's limits prevent that).
   PlantMeasurement apply(const Eigen::VectorXd& tau);
   // The same equilibrium as the solver's full result (every node's displacement, for snapshots).
-  StaticResult equilibrium(const Eigen::VectorXd& tau);
+  bodies::StaticResult equilibrium(const Eigen::VectorXd& tau);
 
   // One static solve per actuator with `probe` N and no base load, divided by `probe` (linear response); for
   // nodal actuation the probe is a normal force at the sensor node (the nodal Z).
@@ -86,19 +86,19 @@ class AdjustmentPlant {
 
   ActuatorLoad actuation() const { return actuation_; }
   const AdjustmentSet& set() const { return set_; }
-  const StructureModel& model() const { return model_; }
+  const bodies::StructureModel& model() const { return model_; }
 
  private:
-  PlantMeasurement solve(const ModelLoadCase& load);
-  PlantMeasurement measure(const StaticResult& r) const;
-  ModelLoadCase load_for(const Eigen::VectorXd& tau) const;
-  ModelLoadCase actuate(const ModelLoadCase& base, const Eigen::VectorXd& tau) const;  // base plus actuation tau
+  PlantMeasurement solve(const bodies::ModelLoadCase& load);
+  PlantMeasurement measure(const bodies::StaticResult& r) const;
+  bodies::ModelLoadCase load_for(const Eigen::VectorXd& tau) const;
+  bodies::ModelLoadCase actuate(const bodies::ModelLoadCase& base, const Eigen::VectorXd& tau) const;  // base plus actuation tau
   Eigen::VectorXd force_bound(bool upper) const;
   Eigen::VectorXd per_actuator(const std::function<double(const PiezoStack&, Eigen::Index)>& f) const;
-  StaticSolver& solver_;
-  const StructureModel& model_;
+  bodies::StaticSolver& solver_;
+  const bodies::StructureModel& model_;
   AdjustmentSet set_;
-  ModelLoadCase base_;
+  bodies::ModelLoadCase base_;
   ActuatorLoad actuation_;
 };
 
@@ -106,4 +106,4 @@ class AdjustmentPlant {
 ActuatorLoad parse_actuation(const std::string& key);
 std::string actuation_key(ActuatorLoad actuation);
 
-}  // namespace rtb
+}  // namespace rtb::verify

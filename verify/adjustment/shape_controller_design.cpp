@@ -13,33 +13,33 @@
 #include "lqr/lqr_controller.h"
 #include "verify/paper/paper_data.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 ControllerKind parse_controller_kind(const std::string& key) {
-  if (key == "lqr") return ControllerKind::lqr;
-  if (key == "pi") return ControllerKind::single_loop_pi;
-  if (key == "mpi") return ControllerKind::multivariable_pi;
-  if (key == "lsq") return ControllerKind::least_squares;
+  if (key == "lqr") return ControllerKind::Lqr;
+  if (key == "pi") return ControllerKind::SingleLoopPi;
+  if (key == "mpi") return ControllerKind::MultivariablePi;
+  if (key == "lsq") return ControllerKind::LeastSquares;
   throw ConfigError("controller '" + key + "' is not known (use lqr, pi, mpi or lsq)");
 }
 
 std::string controller_key(ControllerKind kind) {
   switch (kind) {
-    case ControllerKind::lqr: return "lqr";
-    case ControllerKind::single_loop_pi: return "pi";
-    case ControllerKind::multivariable_pi: return "mpi";
-    case ControllerKind::least_squares: return "lsq";
+    case ControllerKind::Lqr: return "lqr";
+    case ControllerKind::SingleLoopPi: return "pi";
+    case ControllerKind::MultivariablePi: return "mpi";
+    case ControllerKind::LeastSquares: return "lsq";
   }
   return "?";
 }
 
 LqrWeights parse_lqr_weights(const std::string& key) {
-  if (key == "default") return LqrWeights::normalised;
-  if (key == "paper") return LqrWeights::paper;
+  if (key == "default") return LqrWeights::Normalised;
+  if (key == "paper") return LqrWeights::Paper;
   throw ConfigError("LQR weights '" + key + "' are not known (use default or paper)");
 }
 
-std::string lqr_weights_key(LqrWeights weights) { return weights == LqrWeights::paper ? "paper" : "default"; }
+std::string lqr_weights_key(LqrWeights weights) { return weights == LqrWeights::Paper ? "paper" : "default"; }
 
 namespace {
 
@@ -82,8 +82,8 @@ DesignedController fixed_gain_controller(const Eigen::MatrixXd& K, const Eigen::
 }
 
 const std::vector<ControllerKind>& all_controller_kinds() {
-  static const std::vector<ControllerKind> kinds = {ControllerKind::lqr, ControllerKind::single_loop_pi,
-                                                    ControllerKind::multivariable_pi, ControllerKind::least_squares};
+  static const std::vector<ControllerKind> kinds = {ControllerKind::Lqr, ControllerKind::SingleLoopPi,
+                                                    ControllerKind::MultivariablePi, ControllerKind::LeastSquares};
   return kinds;
 }
 
@@ -94,8 +94,8 @@ DesignedController design_shape_controller(ControllerKind kind, const Eigen::Mat
   DesignedController d;
   std::ostringstream note;
   switch (kind) {
-    case ControllerKind::lqr: {
-      if (settings.lqr_weights == LqrWeights::paper) {
+    case ControllerKind::Lqr: {
+      if (settings.lqr_weights == LqrWeights::Paper) {
         const Eigen::MatrixXd K = paper_weights_gain(Z_model, note);
         d.radius_on_model = lqr::static_gain_loop_radius(Z_model, K);
         d.radius_on_truth = lqr::static_gain_loop_radius(Z_truth, K);
@@ -118,7 +118,7 @@ DesignedController design_shape_controller(ControllerKind kind, const Eigen::Mat
       d.controller = std::make_unique<lqr::LqrController>(K, limits);
       break;
     }
-    case ControllerKind::single_loop_pi: {
+    case ControllerKind::SingleLoopPi: {
       const auto tuning = lqr::detune_single_loop_pi(Z_model, settings.pi, settings.pi_gain_margin);
       auto pi = lqr::make_single_loop_pi(Z_model, tuning, limits);
       d.radius_on_model = lqr::pi_loop_radius(Z_model, pi.kp(), pi.ki());
@@ -128,7 +128,7 @@ DesignedController design_shape_controller(ControllerKind kind, const Eigen::Mat
       d.controller = std::make_unique<lqr::PiController>(std::move(pi));
       break;
     }
-    case ControllerKind::multivariable_pi: {
+    case ControllerKind::MultivariablePi: {
       auto pi = lqr::make_multivariable_pi(Z_model, settings.pi, limits);
       d.radius_on_model = lqr::pi_loop_radius(Z_model, pi.kp(), pi.ki());
       d.radius_on_truth = lqr::pi_loop_radius(Z_truth, pi.kp(), pi.ki());
@@ -136,7 +136,7 @@ DesignedController design_shape_controller(ControllerKind kind, const Eigen::Mat
       d.controller = std::make_unique<lqr::PiController>(std::move(pi));
       break;
     }
-    case ControllerKind::least_squares: {
+    case ControllerKind::LeastSquares: {
       const Eigen::MatrixXd G = Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(Z_model).pseudoInverse();
       d.radius_on_model = lqr::static_gain_loop_radius(Z_model, G);
       d.radius_on_truth = lqr::static_gain_loop_radius(Z_truth, G);
@@ -149,4 +149,4 @@ DesignedController design_shape_controller(ControllerKind kind, const Eigen::Mat
   return d;
 }
 
-}  // namespace rtb
+}  // namespace rtb::verify

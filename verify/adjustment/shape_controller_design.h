@@ -20,9 +20,9 @@
 #include "lqr/controller.h"
 #include "lqr/pi_controller.h"
 
-namespace rtb {
+namespace rtb::verify {
 
-enum class ControllerKind { lqr, single_loop_pi, multivariable_pi, least_squares };
+enum class ControllerKind { Lqr, SingleLoopPi, MultivariablePi, LeastSquares };
 
 // "lqr", "pi", "mpi", "lsq"; throws ConfigError naming the accepted keys otherwise.
 ControllerKind parse_controller_kind(const std::string& key);
@@ -30,14 +30,14 @@ std::string controller_key(ControllerKind kind);
 const std::vector<ControllerKind>& all_controller_kinds();
 
 // LQR weights: `normalised` (Q = I, R = rho s^2 I, the default) or `paper` (Section 4's Q and R in um and N).
-enum class LqrWeights { normalised, paper };
+enum class LqrWeights { Normalised, Paper };
 // "default" or "paper"; throws ConfigError naming the accepted keys otherwise.
 LqrWeights parse_lqr_weights(const std::string& key);
 std::string lqr_weights_key(LqrWeights weights);
 
 struct ControllerSettings {
   double lqr_rho = 1e-2;         // one decoupled loop's pole 0.0098: near dead-beat, as the paper's weights
-  LqrWeights lqr_weights = LqrWeights::normalised;
+  LqrWeights lqr_weights = LqrWeights::Normalised;
   lqr::PiTuning pi;              // (a, b) = (0.2, 0.5), lqr/pi_controller.h
   double pi_gain_margin = 2.0;   // detuning margin of the single-loop PI
 };
@@ -61,4 +61,4 @@ DesignedController fixed_gain_controller(const Eigen::MatrixXd& K, const Eigen::
                                          const Eigen::MatrixXd& Z_truth, const lqr::ActuatorLimits& limits,
                                          const std::string& note);
 
-}  // namespace rtb
+}  // namespace rtb::verify

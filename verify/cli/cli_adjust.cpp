@@ -14,9 +14,10 @@
 #include "thermal/season.h"
 #include "verify/adjustment/adjustment_campaign.h"
 #include "verify/cli/cli_commands.h"
+#include "verify/cli/cli_options.h"
 #include "verify/thermal/thermal_load.h"
 
-namespace rtb::cli {
+namespace rtb::verify {
 
 namespace {
 
@@ -29,10 +30,10 @@ struct AdjustCli {
   bool unlimited = false, force = false, table = false, json = false;
 };
 
-ModelLoadCase base_load(const StructureModel& model, const AdjustCli& o) {
+bodies::ModelLoadCase base_load(const bodies::StructureModel& model, const AdjustCli& o) {
   if (!o.load_case.empty()) {
     for (const auto& lc : model.spec.load_cases) {
-      if (lc.name == o.load_case) return build_load_case(model, lc);
+      if (lc.name == o.load_case) return bodies::build_load_case(model, lc);
     }
     throw ConfigError("--load-case " + o.load_case + ": the description has no such load case");
   }
@@ -67,7 +68,7 @@ void print_case(const AdjustmentCase& c) {
 void add_adjust_command(CLI::App& root) {
   auto* cmd = root.add_subcommand("adjust", "Closed-loop shape adjustment on the truth plant (paper Figure 7)");
   auto o = std::make_shared<AdjustCli>();
-  cmd->add_option("--config", o->config, "Structure description (JSON); default: the embedded 5 m antenna");
+  add_config_option(cmd, o->config);
   cmd->add_option("--plate", o->plate, "Plate whose actuators adjust it, or all (one MIMO loop); default lower_left");
   cmd->add_option("--controller", o->controller, "lqr | pi (single-loop) | mpi (multivariable PI) | lsq (iterated least squares)")
       ->check(CLI::IsMember({"lqr", "pi", "mpi", "lsq"}));
@@ -102,7 +103,7 @@ void add_adjust_command(CLI::App& root) {
   cmd->add_flag("--force", o->force, "Run a loop even if its spectral radius on the truth plant is >= 1");
   cmd->add_flag("--table", o->table, "Every controller on every plate and on the whole antenna (with --model)");
   cmd->add_option("--out", o->out, "Folder for the Figure 7 CSVs (sensor and panel nodes per step) and summary.md");
-  cmd->add_flag("--json", o->json, "Print JSON instead of text");
+  add_json_flag(cmd, o->json, "Print JSON instead of text");
   cmd->callback([o] {
     auto spec = load_spec_or_default(o->config);
     if (o->unlimited) spec = with_unlimited_stroke(std::move(spec));
@@ -111,10 +112,10 @@ void add_adjust_command(CLI::App& root) {
     if ((o->weights == "paper" || o->gain == "table3") && (o->controller != "lqr" || o->table))
       throw ConfigError("--weights paper and --gain table3 are the paper's LQR: they need --controller lqr (and no --table)");
     if (!o->out.empty()) ensure_output_dir(o->out);
-    TruthPlant plant(build_structure_model(spec));
+    bodies::TruthPlant plant(bodies::build_structure_model(spec));
     const auto& model = plant.model();
     std::cerr << "rtb adjust: factorising the truth plant's stiffness (" << plant.dof() << " DOF)\n";
-    StaticSolver solver(plant);
+    bodies::StaticSolver solver(plant);
     std::cerr << "rtb adjust: initial deformation ("
               << (o->load_case.empty() ? o->season + " thermal case" : "load case " + o->load_case) << ")\n";
     AdjustmentCampaign campaign(plant, solver, base_load(model, *o));
@@ -181,4 +182,4 @@ void add_adjust_command(CLI::App& root) {
   });
 }
 
-}  // namespace rtb::cli
+}  // namespace rtb::verify

@@ -5,9 +5,10 @@
 #include "bodies/structure_model.h"
 #include "core/spec_json.h"
 #include "verify/cli/cli_commands.h"
+#include "verify/cli/cli_options.h"
 #include "verify/paper/paper_calibration.h"
 
-namespace rtb::cli {
+namespace rtb::verify {
 
 void add_calibrate_command(CLI::App& root) {
   auto* cmd = root.add_subcommand("calibrate", "Compare the antenna with every figure the paper prints (Table 1, "
@@ -18,15 +19,15 @@ void add_calibrate_command(CLI::App& root) {
     bool json = false;
   };
   auto opt = std::make_shared<Options>();
-  cmd->add_option("--config", opt->config, "Structure description (JSON); default: the embedded 5 m antenna");
+  add_config_option(cmd, opt->config);
   cmd->add_option("--plate", opt->plate, "The plate compared with the paper's lower-left plate")->capture_default_str();
   cmd->add_option("--adjustments", opt->adjustments, "Adjustments of the LQR loop")->check(CLI::Range(1, 50))
       ->capture_default_str();
-  cmd->add_flag("--json", opt->json, "Print one JSON object instead of the Markdown table");
+  add_json_flag(cmd, opt->json, "Print one JSON object instead of the Markdown table");
   cmd->callback([opt] {
     const auto spec = load_spec_or_default(opt->config);
-    TruthPlant plant(build_structure_model(spec));
-    StaticSolver solver(plant);
+    bodies::TruthPlant plant(bodies::build_structure_model(spec));
+    bodies::StaticSolver solver(plant);
     std::cerr << "rtb calibrate: " << plant.dof() << " degrees of freedom; nodal influence, equinox case, "
               << "adjustment...\n";
     const auto c = paper_calibration(plant, solver, opt->plate, opt->adjustments);
@@ -35,4 +36,4 @@ void add_calibrate_command(CLI::App& root) {
   });
 }
 
-}  // namespace rtb::cli
+}  // namespace rtb::verify

@@ -4,7 +4,7 @@
 #pragma once
 #include <CLI/CLI.hpp>
 
-namespace rtb::cli {
+namespace rtb::verify {
 
 void add_config_command(CLI::App& root);
 void add_static_command(CLI::App& root);
@@ -18,4 +18,4 @@ void add_adjust_command(CLI::App& root);
 void add_render_command(CLI::App& root);   // rtb render
 void add_calibrate_command(CLI::App& root);  // rtb calibrate
 
-}  // namespace rtb::cli
+}  // namespace rtb::verify

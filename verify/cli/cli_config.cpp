@@ -8,7 +8,7 @@
 #include "core/spec_json.h"
 #include "verify/cli/cli_commands.h"
 
-namespace rtb::cli {
+namespace rtb::verify {
 
 void add_config_command(CLI::App& root) {
   auto* cmd = root.add_subcommand("config", "Print the embedded default antenna description or check a file");
@@ -29,7 +29,7 @@ void add_config_command(CLI::App& root) {
     const auto spec = load_spec_or_default(opt->check);
     const auto model = [&] {
       try {
-        return build_structure_model(spec);
+        return bodies::build_structure_model(spec);
       } catch (const ConfigError& e) {
         throw ConfigError((opt->check.empty() ? std::string("embedded default antenna") : opt->check) + ": " + e.what());
       }
@@ -39,10 +39,10 @@ void add_config_command(CLI::App& root) {
               << ", truss members: " << spec.truss_members.size() << ", beams: " << spec.beams.size()
               << ", actuators: " << spec.actuators.size() << ", supports: " << spec.supports.size()
               << ", load cases: " << spec.load_cases.size() << "\n"
-              << "nodes: " << model.nodes.size() << ", degrees of freedom before supports: " << estimated_dof(spec)
+              << "nodes: " << model.nodes.size() << ", degrees of freedom before supports: " << bodies::estimated_dof(spec)
               << " (limit max_dof " << spec.max_dof << ")\n"
               << "description is valid\n";
   });
 }
 
-}  // namespace rtb::cli
+}  // namespace rtb::verify

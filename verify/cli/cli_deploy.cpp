@@ -12,11 +12,12 @@
 #include "core/error.h"
 #include "core/spec_json.h"
 #include "verify/cli/cli_commands.h"
+#include "verify/cli/cli_options.h"
 
-namespace rtb::cli {
+namespace rtb::verify {
 namespace {
 
-void write_csv(const std::filesystem::path& dir, const DeploymentResult& r) {
+void write_csv(const std::filesystem::path& dir, const bodies::DeploymentResult& r) {
   std::ostringstream h;
   h << std::setprecision(10) << "time_s";
   for (const auto& d : r.hinges) h << "," << d.name << "_angle_rad," << d.name << "_rate_rad_s," << d.name << "_torque_Nm";
@@ -55,15 +56,15 @@ void add_deploy_command(CLI::App& root) {
     bool json = false;
   };
   auto opt = std::make_shared<Options>();
-  cmd->add_option("--config", opt->config, "Structure description (JSON); default: the embedded 5 m antenna");
+  add_config_option(cmd, opt->config);
   cmd->add_option("--out", opt->out, "Directory for hinges.csv, energy.csv and misalignment_<plate>.csv");
-  cmd->add_flag("--json", opt->json, "Print one JSON object instead of text");
+  add_json_flag(cmd, opt->json);
   cmd->callback([opt] {
     const auto spec = load_spec_or_default(opt->config);
-    const DeploymentModel model(spec);
+    const bodies::DeploymentModel model(spec);
     std::cerr << "rtb deploy: " << model.hinge_count() << " hinges, stowed clearance " << model.stowed_clearance()
               << " m, simulating...\n";
-    DeploymentOptions o;
+    bodies::DeploymentOptions o;
     o.progress = [](double t) { std::cerr << "rtb deploy: t = " << t << " s\n"; };
     const auto r = model.run(o);
     for (const auto& d : r.hinges) {
@@ -106,4 +107,4 @@ void add_deploy_command(CLI::App& root) {
   });
 }
 
-}  // namespace rtb::cli
+}  // namespace rtb::verify

@@ -10,8 +10,9 @@
 #include "lqr/csv_matrix.h"
 #include "lqr/dlqr.h"
 #include "verify/cli/cli_commands.h"
+#include "verify/cli/cli_options.h"
 
-namespace rtb::cli {
+namespace rtb::verify {
 namespace {
 
 struct LqrOptions {
@@ -87,8 +88,8 @@ void add_lqr_command(CLI::App& root) {
   auto* rd = cmd->add_option("--r-diag", opts->r_diag, "Diagonal of R, comma separated");
   q->excludes(qd);
   r->excludes(rd);
-  cmd->add_flag("--json", opts->json, "Print {K, S, closed_loop_eigenvalues, residual} as JSON");
+  add_json_flag(cmd, opts->json, "Print {K, S, closed_loop_eigenvalues, residual} as JSON");
   cmd->callback([opts] { run_lqr(*opts); });
 }
 
-}  // namespace rtb::cli
+}  // namespace rtb::verify

@@ -12,10 +12,11 @@
 #include "reflector/model_json.h"
 #include "reflector/transfer_matrix.h"
 #include "verify/cli/cli_commands.h"
+#include "verify/cli/cli_options.h"
 #include "verify/paper/plate_comparison.h"
 #include "verify/paper/plate_models.h"
 
-namespace rtb::cli {
+namespace rtb::verify {
 
 namespace {
 
@@ -26,7 +27,7 @@ struct ModelOptions {
 };
 
 void add_common(CLI::App* cmd, ModelOptions& o) {
-  cmd->add_option("--config", o.config, "Structure description (JSON); default: the embedded 5 m antenna");
+  add_config_option(cmd, o.config);
   cmd->add_option("--plate", o.plate, "Plate to model (compare: or all)")->required();
   cmd->add_option("--count", o.count, "Lowest modes of the whole structure to export (default 40)")
       ->check(CLI::Range(1, 400));
@@ -38,13 +39,13 @@ void add_common(CLI::App* cmd, ModelOptions& o) {
   cmd->add_option("--fit", o.fit,
                   "Surface fit of the paper's method: paper (total degree 5, default) | auto | degree:N | "
                   "total-degree:N");
-  cmd->add_flag("--json", o.json, "Print one JSON object instead of text");
+  add_json_flag(cmd, o.json);
 }
 
 struct Built {
   StructureSpec spec;
-  std::unique_ptr<TruthPlant> plant;
-  std::unique_ptr<StaticSolver> solver;
+  std::unique_ptr<bodies::TruthPlant> plant;
+  std::unique_ptr<bodies::StaticSolver> solver;
   PlateModels pm;
 };
 
@@ -68,8 +69,8 @@ Built build_plant(const ModelOptions& o, bool any_plate) {
   if (!any_plate && !b.spec.find_plate(o.plate)) {
     throw ConfigError("--plate " + o.plate + ": the description has no such plate");
   }
-  b.plant = std::make_unique<TruthPlant>(build_structure_model(b.spec));
-  b.solver = std::make_unique<StaticSolver>(*b.plant);
+  b.plant = std::make_unique<bodies::TruthPlant>(bodies::build_structure_model(b.spec));
+  b.solver = std::make_unique<bodies::StaticSolver>(*b.plant);
   return b;
 }
 
@@ -164,4 +165,4 @@ void add_model_commands(CLI::App& root) {
   });
 }
 
-}  // namespace rtb::cli
+}  // namespace rtb::verify

@@ -11,8 +11,9 @@
 #include "core/mode_set_io.h"
 #include "core/spec_json.h"
 #include "verify/cli/cli_commands.h"
+#include "verify/cli/cli_options.h"
 
-namespace rtb::cli {
+namespace rtb::verify {
 
 void add_modes_command(CLI::App& root) {
   auto* cmd = root.add_subcommand("modes", "Natural frequencies and mode shapes of the truth plant, classified per plate");
@@ -22,10 +23,10 @@ void add_modes_command(CLI::App& root) {
     bool json = false;
   };
   auto opt = std::make_shared<Options>();
-  cmd->add_option("--config", opt->config, "Structure description (JSON); default: the embedded 5 m antenna");
+  add_config_option(cmd, opt->config);
   cmd->add_option("--count", opt->count, "Number of lowest modes (rigid-body modes included)")->capture_default_str();
   cmd->add_option("--plate", opt->plate, "Classify and export only this plate; default: every plate");
-  cmd->add_flag("--json", opt->json, "Print one JSON object instead of text");
+  add_json_flag(cmd, opt->json);
   cmd->add_option("--out", opt->out, "Folder for the per-plate exports (<plate>_modes.json/.csv, <plate>_mode_nodes.csv)");
   cmd->callback([opt] {
     using clock = std::chrono::steady_clock;
@@ -42,16 +43,16 @@ void add_modes_command(CLI::App& root) {
     }
     if (opt->count < 1) throw ConfigError("--count must be at least 1");
     if (!opt->out.empty()) ensure_output_dir(opt->out);
-    TruthPlant plant(build_structure_model(spec));
+    bodies::TruthPlant plant(bodies::build_structure_model(spec));
     std::cerr << "rtb modes: " << plant.dof() << " degrees of freedom, " << opt->count << " modes...\n";
-    ModalOptions mo;
+    bodies::ModalOptions mo;
     mo.count = opt->count;
-    const auto modes = analyse_modes(plant, mo);
+    const auto modes = bodies::analyse_modes(plant, mo);
     const auto& model = plant.model();
-    std::vector<std::vector<PlateModeMeasures>> classes;
-    for (int k : plates) classes.push_back(classify_plate_modes(model, k, modes));
+    std::vector<std::vector<bodies::PlateModeMeasures>> classes;
+    for (int k : plates) classes.push_back(bodies::classify_plate_modes(model, k, modes));
     if (!opt->out.empty()) {
-      for (std::size_t i = 0; i < plates.size(); ++i) write_mode_set(plate_mode_set(model, plates[i], modes, classes[i]), opt->out);
+      for (std::size_t i = 0; i < plates.size(); ++i) write_mode_set(bodies::plate_mode_set(model, plates[i], modes, classes[i]), opt->out);
     }
     const double total = std::chrono::duration<double>(clock::now() - t0).count();
     const int nm = int(modes.frequencies_hz.size());
@@ -89,4 +90,4 @@ void add_modes_command(CLI::App& root) {
   });
 }
 
-}  // namespace rtb::cli
+}  // namespace rtb::verify

@@ -10,9 +10,10 @@
 #include "core/spec_json.h"
 #include "render/snapshot_renderer.h"
 #include "verify/cli/cli_commands.h"
+#include "verify/cli/cli_options.h"
 #include "verify/report/plant_snapshot.h"
 
-namespace rtb::cli {
+namespace rtb::verify {
 
 void add_render_command(CLI::App& root) {
   auto* cmd = root.add_subcommand("render", "One snapshot of the truth plant (structure, mode, load case, thermal) as PNG");
@@ -25,7 +26,7 @@ void add_render_command(CLI::App& root) {
     int width = 1200, height = 900;
   };
   auto opt = std::make_shared<Options>();
-  cmd->add_option("--config", opt->config, "Structure description (JSON); default: the embedded 5 m antenna");
+  add_config_option(cmd, opt->config);
   cmd->add_option("--what", opt->what, "structure | mode | load-case | thermal (default structure)");
   cmd->add_option("--mode", opt->mode, "Mode number for --what mode, from 1 as `rtb modes` lists them (default 1)");
   cmd->add_option("--load-case", opt->load_case, "Load case of the description for --what load-case");
@@ -48,10 +49,10 @@ void add_render_command(CLI::App& root) {
     PlantSnapshotRequest q;
     q.what = snapshot_subject_from_name(opt->what);
     q.mode = opt->mode;
-    if (q.what == SnapshotSubject::mode && (q.mode < 1 || q.mode > 400)) {
+    if (q.what == SnapshotSubject::Mode && (q.mode < 1 || q.mode > 400)) {
       throw ConfigError("--mode " + std::to_string(q.mode) + ": modes are numbered from 1 to at most 400");
     }
-    if (q.what == SnapshotSubject::load_case && opt->load_case.empty()) {
+    if (q.what == SnapshotSubject::LoadCase && opt->load_case.empty()) {
       throw ConfigError("--what load-case needs --load-case NAME");
     }
     q.load_case = opt->load_case;
@@ -85,7 +86,7 @@ void add_render_command(CLI::App& root) {
       throw ConfigError("--out " + opt->out + ": the folder " + folder.string() + " does not exist");
     }
     const auto spec = load_spec_or_default(opt->config);
-    TruthPlant plant(build_structure_model(spec));
+    bodies::TruthPlant plant(bodies::build_structure_model(spec));
     q.plates = plate_indices(plant.model(), opt->plates);
     std::cerr << "rtb render: " << plant.dof() << " degrees of freedom, solving " << opt->what << "...\n";
     const auto snap = plant_snapshot(plant, q);
@@ -96,4 +97,4 @@ void add_render_command(CLI::App& root) {
   });
 }
 
-}  // namespace rtb::cli
+}  // namespace rtb::verify

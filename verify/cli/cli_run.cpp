@@ -1,9 +1,10 @@
 // `rtb run`: the main job on a description (default: the embedded antenna), see verify/report/main_job.h.
 #include "core/spec_json.h"
 #include "verify/cli/cli_commands.h"
+#include "verify/cli/cli_options.h"
 #include "verify/report/main_job.h"
 
-namespace rtb::cli {
+namespace rtb::verify {
 
 void add_run_command(CLI::App& root) {
   auto* cmd = root.add_subcommand("run", "The main job: every campaign on one description, with report.md, report.json, "
@@ -14,7 +15,7 @@ void add_run_command(CLI::App& root) {
     bool no_validation = false, no_images = false;
   };
   auto opt = std::make_shared<Options>();
-  cmd->add_option("--config", opt->config, "Structure description (JSON); default: the embedded 5 m antenna");
+  add_config_option(cmd, opt->config);
   cmd->add_option("--out", opt->out,
                   "Output folder, written atomically (built beside it, renamed at the end); an earlier report "
                   "there is replaced, any other existing folder is refused")
@@ -30,4 +31,4 @@ void add_run_command(CLI::App& root) {
   });
 }
 
-}  // namespace rtb::cli
+}  // namespace rtb::verify

@@ -8,8 +8,9 @@
 #include "core/error.h"
 #include "core/spec_json.h"
 #include "verify/cli/cli_commands.h"
+#include "verify/cli/cli_options.h"
 
-namespace rtb::cli {
+namespace rtb::verify {
 
 void add_static_command(CLI::App& root) {
   auto* cmd = root.add_subcommand("static", "Solve the static load cases of a description on the truth plant");
@@ -19,9 +20,9 @@ void add_static_command(CLI::App& root) {
     bool json = false;
   };
   auto opt = std::make_shared<Options>();
-  cmd->add_option("--config", opt->config, "Structure description (JSON); default: the embedded 5 m antenna");
+  add_config_option(cmd, opt->config);
   cmd->add_option("--case", opt->cases, "Solve only this load case (repeatable); default: all");
-  cmd->add_flag("--json", opt->json, "Print one JSON object instead of text");
+  add_json_flag(cmd, opt->json);
   cmd->callback([opt] {
     using clock = std::chrono::steady_clock;
     auto t0 = clock::now();
@@ -38,14 +39,14 @@ void add_static_command(CLI::App& root) {
       }
     }
     if (cases.empty()) throw ConfigError("the description has no load_cases to solve");
-    auto model = build_structure_model(spec);
-    std::vector<ModelLoadCase> loads;
-    for (const auto* lc : cases) loads.push_back(build_load_case(model, *lc));
-    TruthPlant plant(std::move(model));
+    auto model = bodies::build_structure_model(spec);
+    std::vector<bodies::ModelLoadCase> loads;
+    for (const auto* lc : cases) loads.push_back(bodies::build_load_case(model, *lc));
+    bodies::TruthPlant plant(std::move(model));
     const double setup = std::chrono::duration<double>(clock::now() - t0).count();
     std::cerr << "rtb static: " << plant.dof() << " degrees of freedom, factorising...\n";
-    StaticSolver solver(plant);
-    std::vector<StaticResult> results;
+    bodies::StaticSolver solver(plant);
+    std::vector<bodies::StaticResult> results;
     double solve = 0;
     for (const auto& l : loads) {
       std::cerr << "rtb static: load case " << l.name << "\n";
@@ -101,4 +102,4 @@ void add_static_command(CLI::App& root) {
   });
 }
 
-}  // namespace rtb::cli
+}  // namespace rtb::verify

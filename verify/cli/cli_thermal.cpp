@@ -13,23 +13,24 @@
 #include "core/error.h"
 #include "core/spec_json.h"
 #include "verify/cli/cli_commands.h"
+#include "verify/cli/cli_options.h"
 #include "verify/surface/surface_error.h"
 #include "verify/surface/surface_error_json.h"
 #include "verify/thermal/thermal_load.h"
 #include "verify/thermal/thermal_reference.h"
 
-namespace rtb::cli {
+namespace rtb::verify {
 namespace {
 
 struct HourResult {
   thermal::ThermalField field;
-  StaticResult result;
+  bodies::StaticResult result;
   std::vector<PlateSurfaceError> plates;
   AntennaSurfaceError antenna;
   double worst_rms = 0;  // max over plates of the RMS about zero [m]
 };
 
-nlohmann::json hour_json(const StructureModel& m, const HourResult& h, bool actuators) {
+nlohmann::json hour_json(const bodies::StructureModel& m, const HourResult& h, bool actuators) {
   nlohmann::json o;
   o["hour"] = h.field.hour;
   o["in_eclipse"] = h.field.in_eclipse;
@@ -68,7 +69,7 @@ nlohmann::json hour_json(const StructureModel& m, const HourResult& h, bool actu
   return o;
 }
 
-void print_hour(const StructureModel& m, const HourResult& h, bool actuators) {
+void print_hour(const bodies::StructureModel& m, const HourResult& h, bool actuators) {
   std::cout << "hour " << std::fixed << std::setprecision(2) << h.field.hour << (h.field.in_eclipse ? " (eclipse)" : "")
             << ", " << h.result.iterations << " Newton iterations\n";
   std::cout << "  plate          RMS [um]  RMS-plane [um]  RMS-area [um]  RMS-rigid [um]   max [um]  T_mean [K]"
@@ -116,7 +117,7 @@ void add_thermal_command(CLI::App& root) {
     bool sweep = false, json = false;
   };
   auto opt = std::make_shared<Options>();
-  cmd->add_option("--config", opt->config, "Structure description (JSON); default: the embedded 5 m antenna");
+  add_config_option(cmd, opt->config);
   cmd->add_option("--season", opt->season, "equinox (vernal), summer, winter, autumn or day:N; default equinox");
   cmd->add_option("--hour", opt->hour, "Local solar time [h] in [0, 24); default 12 (noon)");
   cmd->add_option("--method", opt->method, "transient (periodic, default) or steady");
@@ -124,7 +125,7 @@ void add_thermal_command(CLI::App& root) {
   cmd->add_option("--reference", opt->reference,
                   "Shape the error is measured from: assembly (default: the stress-free state), day-mean (the "
                   "day's mean shape) or an hour H (the shape at H, e.g. a calibration at 6)");
-  cmd->add_flag("--json", opt->json, "Print one JSON object instead of text");
+  add_json_flag(cmd, opt->json);
   cmd->callback([opt] {
     using clock = std::chrono::steady_clock;
     auto t0 = clock::now();
@@ -143,21 +144,21 @@ void add_thermal_command(CLI::App& root) {
     const auto reference = parse_thermal_reference(opt->reference);
     const auto spec = load_spec_or_default(opt->config);
     if (spec.plates.empty()) throw ConfigError("rtb thermal: the description has no plates");
-    auto model = build_structure_model(spec);
+    auto model = bodies::build_structure_model(spec);
     const auto tcase = make_thermal_case(model, season);
     const double stress_free = stress_free_temperature(model, tcase);
     std::cerr << "rtb thermal: temperature fields (" << opt->method << ", " << thermal::season_name(season.kind)
               << ")...\n";
     const auto day = thermal_fields(tcase, hours, method);
     const double t_thermal = std::chrono::duration<double>(clock::now() - t0).count();
-    std::vector<ModelLoadCase> loads;
+    std::vector<bodies::ModelLoadCase> loads;
     for (const auto& f : day.steps) {
       loads.push_back(thermal_load_case(model, f, stress_free, "hour_" + std::to_string(f.hour)));
     }
-    TruthPlant plant(std::move(model));
+    bodies::TruthPlant plant(std::move(model));
     const auto& m = plant.model();
     std::cerr << "rtb thermal: " << plant.dof() << " degrees of freedom, factorising...\n";
-    StaticSolver solver(plant);
+    bodies::StaticSolver solver(plant);
     const Eigen::MatrixX3d u_ref = reference_displacement(solver, m, tcase, stress_free, method, reference);
     std::vector<HourResult> results;
     double solve = 0;
@@ -211,4 +212,4 @@ void add_thermal_command(CLI::App& root) {
   });
 }
 
-}  // namespace rtb::cli
+}  // namespace rtb::verify

@@ -15,17 +15,17 @@ int main(int argc, char** argv) {
       "reflector, checked against an independent Simbody truth plant."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "rtb 0.1.0");
-  rtb::cli::add_config_command(app);
-  rtb::cli::add_static_command(app);
-  rtb::cli::add_run_command(app);
-  rtb::cli::add_lqr_command(app);
-  rtb::cli::add_modes_command(app);
-  rtb::cli::add_thermal_command(app);
-  rtb::cli::add_model_commands(app);
-  rtb::cli::add_deploy_command(app);
-  rtb::cli::add_adjust_command(app);
-  rtb::cli::add_render_command(app);
-  rtb::cli::add_calibrate_command(app);
+  rtb::verify::add_config_command(app);
+  rtb::verify::add_static_command(app);
+  rtb::verify::add_run_command(app);
+  rtb::verify::add_lqr_command(app);
+  rtb::verify::add_modes_command(app);
+  rtb::verify::add_thermal_command(app);
+  rtb::verify::add_model_commands(app);
+  rtb::verify::add_deploy_command(app);
+  rtb::verify::add_adjust_command(app);
+  rtb::verify::add_render_command(app);
+  rtb::verify::add_calibrate_command(app);
   // --max-dof on every command that reads a description: the size limit of bodies/structure_checks.h.
   for (auto* sub : app.get_subcommands([](const CLI::App* c) { return c->get_name() != "lqr"; })) {
     sub->add_option_function<long long>(

@@ -9,11 +9,12 @@
 #include "verify/adjustment/adjustment_campaign.h"
 #include "verify/paper/paper_data.h"
 #include "verify/paper/plate_models.h"
-#include "verify/report/report_format.h"
+#include "core/number_format.h"
+#include "core/rms.h"
 #include "verify/surface/surface_error.h"
 #include "verify/thermal/thermal_load.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 namespace {
 
@@ -43,12 +44,12 @@ void add_z_rows(PaperCalibration& c, const Eigen::MatrixXd& table1_um) {
 
 // The adjustment from `base`: LQR on the measured Z with the description's stacks. `primary`: the case whose
 // adjustment count and clipping the calibration reports.
-void add_adjustment_rows(PaperCalibration& c, TruthPlant& plant, StaticSolver& solver, const ModelLoadCase& base,
+void add_adjustment_rows(PaperCalibration& c, bodies::TruthPlant& plant, bodies::StaticSolver& solver, const bodies::ModelLoadCase& base,
                          const std::string& plate, const std::string& label, int max_adjustments, bool primary) {
   AdjustmentCampaign campaign(plant, solver, base);
   AdjustmentCaseOptions options;
   options.loop.max_steps = max_adjustments;
-  const auto run = campaign.run(plate, ControllerKind::lqr, "measured", options);
+  const auto run = campaign.run(plate, ControllerKind::Lqr, "measured", options);
   if (run.refused) throw ModelError("calibration: the adjustment of " + plate + " was refused: " + run.refusal);
   const auto& before = run.run.before();
   const auto& after = run.run.after();
@@ -85,7 +86,7 @@ double matrix_correlation(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return (x * y).sum() / std::sqrt((x * x).sum() * (y * y).sum());
 }
 
-PaperCalibration paper_calibration(TruthPlant& plant, StaticSolver& solver, const std::string& plate,
+PaperCalibration paper_calibration(bodies::TruthPlant& plant, bodies::StaticSolver& solver, const std::string& plate,
                                    int max_adjustments) {
   const auto& model = plant.model();
   if (!model.spec.find_plate(plate)) throw ConfigError("calibration: the description has no plate '" + plate + "'");
@@ -117,7 +118,7 @@ PaperCalibration paper_calibration(TruthPlant& plant, StaticSolver& solver, cons
     const auto r0 = solver.solve(base);
     const Eigen::VectorXd w = actuator_node_normal_displacement(model, acts, r0.displacement);
     const auto panel = plate_surface_error(model, r0.displacement, model.plate_index(plate));
-    c.rows.push_back({label + ": RMS at the eight nodes", "um", kPaperNodeRmsUm, report::rms(w) * 1e6, ""});
+    c.rows.push_back({label + ": RMS at the eight nodes", "um", kPaperNodeRmsUm, rms(w) * 1e6, ""});
     c.rows.push_back({label + ": RMS over the panel", "um", kPaperPanelRmsUm, panel.rms * 1e6, ""});
     c.rows.push_back({label + ": largest node displacement", "um", kPaperLargestNodeUm, w.cwiseAbs().maxCoeff() * 1e6,
                       "paper: more than 90"});
@@ -130,8 +131,8 @@ std::string calibration_markdown(const PaperCalibration& c) {
   std::ostringstream md;
   md << "| figure (" << c.plate << ") | unit | paper | RTB | RTB / paper | note |\n|---|---|---|---|---|---|\n";
   for (const auto& r : c.rows) {
-    md << "| " << r.figure << " | " << r.unit << " | " << report::fmt(r.paper, 3) << " | " << report::fmt(r.rtb, 3)
-       << " | " << report::fmt(r.ratio(), 3) << " | " << r.note << " |\n";
+    md << "| " << r.figure << " | " << r.unit << " | " << format_number(r.paper, 3) << " | " << format_number(r.rtb, 3)
+       << " | " << format_number(r.ratio(), 3) << " | " << r.note << " |\n";
   }
   md << "\nRTB's nodes 1-8 are " ;
   for (std::size_t i = 0; i < c.actuators.size(); ++i) md << (i ? ", " : "") << c.actuators[i];
@@ -149,4 +150,4 @@ nlohmann::json calibration_json(const PaperCalibration& c) {
   return j;
 }
 
-}  // namespace rtb
+}  // namespace rtb::verify

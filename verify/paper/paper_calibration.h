@@ -15,7 +15,7 @@
 
 #include "bodies/static_solver.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 struct CalibrationRow {
   std::string figure;
@@ -41,10 +41,10 @@ double matrix_correlation(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b);
 
 // The table on `plate` (which must have eight actuators, in the paper's order as named). Throws ConfigError
 // when the plate is missing or has another number of actuators.
-PaperCalibration paper_calibration(TruthPlant& plant, StaticSolver& solver, const std::string& plate = "lower_left",
+PaperCalibration paper_calibration(bodies::TruthPlant& plant, bodies::StaticSolver& solver, const std::string& plate = "lower_left",
                                    int max_adjustments = 5);
 
 std::string calibration_markdown(const PaperCalibration& c);
 nlohmann::json calibration_json(const PaperCalibration& c);
 
-}  // namespace rtb
+}  // namespace rtb::verify

@@ -6,7 +6,7 @@
 #pragma once
 #include <Eigen/Core>
 
-namespace rtb {
+namespace rtb::verify {
 
 // Micrometres per metre: the paper's data are printed in um and N (Table 1 Z in um/N, Table 3 K in N/um, Q on
 // um^2); RTB converts with this factor where they enter its SI computations.
@@ -22,4 +22,4 @@ struct PaperControllerData {
 
 const PaperControllerData& paper_controller_data();
 
-}  // namespace rtb
+}  // namespace rtb::verify

@@ -8,7 +8,7 @@
 #include "reflector/fit_choice.h"
 #include "reflector/model_json.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 namespace {
 
@@ -40,7 +40,7 @@ LoadDefinitionComparison compare_definition(const std::string& definition, const
 
 // Z_n of the stroke-scaled pair model (see plate_models.h) for n = S.. modes; fewer modes cannot move every stack
 // independently (A_n has rank n < S).
-std::vector<reflector::ConvergencePoint> stroke_convergence(const PlateModels& pm, const StructureModel& model) {
+std::vector<reflector::ConvergencePoint> stroke_convergence(const PlateModels& pm, const bodies::StructureModel& model) {
   const Eigen::Index S = Eigen::Index(pm.actuators.size());
   Eigen::VectorXd compliance(S);
   for (Eigen::Index j = 0; j < S; ++j) compliance[j] = 1.0 / model.actuators[pm.actuators[std::size_t(j)]].piezo.stiffness;
@@ -84,7 +84,7 @@ const MethodComparison& LoadDefinitionComparison::method(const std::string& labe
   throw ConfigError("comparison (" + definition + " loads) has no method '" + label + "'");
 }
 
-PlateComparison compare_plate(const PlateModels& pm, StaticSolver& solver, const StructureModel& model) {
+PlateComparison compare_plate(const PlateModels& pm, bodies::StaticSolver& solver, const bodies::StructureModel& model) {
   PlateComparison c;
   c.plate = pm.plate;
   c.actuators = int(pm.actuators.size());
@@ -187,7 +187,7 @@ PlateComparison compare_plate(const PlateModels& pm, StaticSolver& solver, const
   return c;
 }
 
-std::vector<PlateComparison> compare_all_plates(TruthPlant& plant, StaticSolver& solver, int mode_count,
+std::vector<PlateComparison> compare_all_plates(bodies::TruthPlant& plant, bodies::StaticSolver& solver, int mode_count,
                                                 const std::optional<std::vector<int>>& paper_modes,
                                                 const reflector::PaperModelOptions& paper) {
   const auto& model = plant.model();
@@ -299,4 +299,4 @@ std::string all_plates_markdown_table(const std::vector<PlateComparison>& all) {
   return s;
 }
 
-}  // namespace rtb
+}  // namespace rtb::verify

@@ -19,7 +19,7 @@
 #include "reflector/model_convergence.h"
 #include "verify/paper/plate_models.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 struct MethodComparison {
   std::string label;                    // paper, modal, modal_pair, modal_residual, modal_stroke, measured
@@ -71,11 +71,11 @@ struct PlateComparison {
 };
 
 // The comparison of the plate of `pm` (models built by build_plate_models on the same plant and solver).
-PlateComparison compare_plate(const PlateModels& pm, StaticSolver& solver, const StructureModel& model);
+PlateComparison compare_plate(const PlateModels& pm, bodies::StaticSolver& solver, const bodies::StructureModel& model);
 
 // Every plate of the plant that carries actuators, in description order; `mode_count` and `paper_modes` as
 // for build_plate_models. Throws ConfigError when no plate has actuators.
-std::vector<PlateComparison> compare_all_plates(TruthPlant& plant, StaticSolver& solver, int mode_count,
+std::vector<PlateComparison> compare_all_plates(bodies::TruthPlant& plant, bodies::StaticSolver& solver, int mode_count,
                                                 const std::optional<std::vector<int>>& paper_modes,
                                                 const reflector::PaperModelOptions& paper = paper_procedure_options());
 
@@ -96,4 +96,4 @@ std::string plate_comparison_markdown(const PlateComparison& c);
 // One row per plate, definition and method: relative Frobenius error, max node error, correlation, Z error.
 std::string all_plates_markdown_table(const std::vector<PlateComparison>& all);
 
-}  // namespace rtb
+}  // namespace rtb::verify

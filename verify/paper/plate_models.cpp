@@ -9,13 +9,13 @@
 #include "bodies/plate_mesher.h"
 #include "core/error.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 namespace {
 
-Eigen::Vector3d node_normal(const StructureModel& model, int node) {
+Eigen::Vector3d node_normal(const bodies::StructureModel& model, int node) {
   const Eigen::Vector3d& X = model.nodes[node].position;
-  return surface_normal(model.spec.surface, X.x(), X.y()).transpose();
+  return bodies::surface_normal(model.spec.surface, X.x(), X.y()).transpose();
 }
 
 }  // namespace
@@ -26,7 +26,7 @@ Eigen::MatrixXd ModalFactors::leading(int n) const {
   return out.leftCols(n) * omega2.head(n).cwiseInverse().asDiagonal() * in.leftCols(n).transpose();
 }
 
-Eigen::VectorXd actuator_node_normal_displacement(const StructureModel& model, const std::vector<int>& actuators,
+Eigen::VectorXd actuator_node_normal_displacement(const bodies::StructureModel& model, const std::vector<int>& actuators,
                                                   const Eigen::MatrixX3d& displacement) {
   Eigen::VectorXd y(actuators.size());
   for (std::size_t i = 0; i < actuators.size(); ++i) {
@@ -36,7 +36,7 @@ Eigen::VectorXd actuator_node_normal_displacement(const StructureModel& model, c
   return y;
 }
 
-ModelLoadCase actuator_load_case(const StructureModel& model, const std::vector<int>& actuators,
+bodies::ModelLoadCase actuator_load_case(const bodies::StructureModel& model, const std::vector<int>& actuators,
                                  const Eigen::VectorXd& tau, ActuatorLoad definition, const std::string& name) {
   if (tau.size() != Eigen::Index(actuators.size())) {
     throw ConfigError("load case '" + name + "': " + std::to_string(tau.size()) + " actuator actions for " +
@@ -49,12 +49,12 @@ ModelLoadCase actuator_load_case(const StructureModel& model, const std::vector<
     if (f == 0) continue;
     if (definition == ActuatorLoad::Stack) lc.actuator_forces[model.actuators[actuators[i]].name] = f;
   }
-  auto mlc = build_load_case(model, lc);
+  auto mlc = bodies::build_load_case(model, lc);
   if (definition == ActuatorLoad::Nodal) {
     for (std::size_t i = 0; i < actuators.size(); ++i) {
       const double f = tau[Eigen::Index(i)];
       if (f == 0) continue;
-      NodalLoad l;
+      bodies::NodalLoad l;
       l.node = model.actuators[actuators[i]].plate_node;
       l.force = f * node_normal(model, l.node);
       mlc.loads.push_back(l);
@@ -63,7 +63,7 @@ ModelLoadCase actuator_load_case(const StructureModel& model, const std::vector<
   return mlc;
 }
 
-Eigen::MatrixXd truth_response(StaticSolver& solver, const StructureModel& model, const std::vector<int>& actuators,
+Eigen::MatrixXd truth_response(bodies::StaticSolver& solver, const bodies::StructureModel& model, const std::vector<int>& actuators,
                                const Eigen::MatrixXd& forces, ActuatorLoad definition, double scale) {
   if (!(scale > 0)) throw ConfigError("truth_response: the load scale must be positive");
   Eigen::MatrixXd Y(actuators.size(), forces.cols());
@@ -79,7 +79,7 @@ Eigen::MatrixXd truth_response(StaticSolver& solver, const StructureModel& model
   return Y;
 }
 
-PlateModels build_plate_models(TruthPlant& plant, StaticSolver& solver, const std::string& plate, int mode_count,
+PlateModels build_plate_models(bodies::TruthPlant& plant, bodies::StaticSolver& solver, const std::string& plate, int mode_count,
                                const std::optional<std::vector<int>>& paper_modes,
                                const reflector::PaperModelOptions& paper) {
   const auto& model = plant.model();
@@ -96,10 +96,10 @@ PlateModels build_plate_models(TruthPlant& plant, StaticSolver& solver, const st
     pm.points.row(i) = model.nodes[model.actuators[pm.actuators[std::size_t(i)]].plate_node].position.head<2>().transpose();
   }
 
-  ModalOptions mo;
+  bodies::ModalOptions mo;
   mo.count = mode_count;
-  const auto modes = analyse_modes(plant, mo);
-  pm.modes = plate_mode_set(model, pm.plate_index, modes, classify_plate_modes(model, pm.plate_index, modes));
+  const auto modes = bodies::analyse_modes(plant, mo);
+  pm.modes = bodies::plate_mode_set(model, pm.plate_index, modes, bodies::classify_plate_modes(model, pm.plate_index, modes));
 
   const auto& sec = model.shell_sections[pm.plate_index];
   pm.bending = {sec.D(0, 0), sec.D(0, 1) / sec.D(0, 0)};
@@ -113,9 +113,9 @@ PlateModels build_plate_models(TruthPlant& plant, StaticSolver& solver, const st
   Eigen::MatrixXd b_stack(plant.dof(), S), b_nodal(plant.dof(), S);
   for (Eigen::Index j = 0; j < S; ++j) {
     const Eigen::VectorXd e = Eigen::VectorXd::Unit(S, j);
-    b_stack.col(j) = reference_generalized_force(
+    b_stack.col(j) = bodies::reference_generalized_force(
         plant, actuator_load_case(model, pm.actuators, e, ActuatorLoad::Stack, "unit stack pair"));
-    b_nodal.col(j) = reference_generalized_force(
+    b_nodal.col(j) = bodies::reference_generalized_force(
         plant, actuator_load_case(model, pm.actuators, e, ActuatorLoad::Nodal, "unit nodal force"));
   }
   plant.reset_configuration();
@@ -177,4 +177,4 @@ PlateModels build_plate_models(TruthPlant& plant, StaticSolver& solver, const st
   return pm;
 }
 
-}  // namespace rtb
+}  // namespace rtb::verify

@@ -21,7 +21,7 @@
 #include "reflector/modal_flexibility.h"
 #include "reflector/paper_model.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 enum class ActuatorLoad { Stack, Nodal };
 
@@ -70,17 +70,17 @@ struct PlateModels {
 };
 
 // Normal displacement of the plate's actuator nodes in a static result [m].
-Eigen::VectorXd actuator_node_normal_displacement(const StructureModel& model, const std::vector<int>& actuators,
+Eigen::VectorXd actuator_node_normal_displacement(const bodies::StructureModel& model, const std::vector<int>& actuators,
                                                   const Eigen::MatrixX3d& displacement);
 
 // The model load case of actuator actions (one per actuator of the plate) in the given definition.
-ModelLoadCase actuator_load_case(const StructureModel& model, const std::vector<int>& actuators,
+bodies::ModelLoadCase actuator_load_case(const bodies::StructureModel& model, const std::vector<int>& actuators,
                                  const Eigen::VectorXd& tau, ActuatorLoad definition, const std::string& name);
 
 // Truth-plant response of the outputs to actuator actions (columns of `forces`, one row per actuator of the
 // plate), one nonlinear static solve per column, at `scale` times the forces and divided by `scale` (scale < 1:
 // the secant response at a smaller load, for loads whose full size leaves the small-displacement range).
-Eigen::MatrixXd truth_response(StaticSolver& solver, const StructureModel& model, const std::vector<int>& actuators,
+Eigen::MatrixXd truth_response(bodies::StaticSolver& solver, const bodies::StructureModel& model, const std::vector<int>& actuators,
                                const Eigen::MatrixXd& forces, ActuatorLoad definition = ActuatorLoad::Stack,
                                double scale = 1.0);
 
@@ -101,8 +101,8 @@ inline reflector::PaperModelOptions paper_procedure_options() {
 // Builds the models of `plate`. `mode_count`: lowest modes of the whole structure to export;
 // `paper_modes`: explicit selection for the paper's method (empty: by `paper`'s selection rule);
 // `paper`: selection rule and surface fit of the paper's method.
-PlateModels build_plate_models(TruthPlant& plant, StaticSolver& solver, const std::string& plate, int mode_count,
+PlateModels build_plate_models(bodies::TruthPlant& plant, bodies::StaticSolver& solver, const std::string& plate, int mode_count,
                                const std::optional<std::vector<int>>& paper_modes,
                                const reflector::PaperModelOptions& paper = paper_procedure_options());
 
-}  // namespace rtb
+}  // namespace rtb::verify

@@ -13,7 +13,7 @@
 #include "render/text_renderer.h"
 #include "render/vtk_file.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 std::vector<std::size_t> frame_samples(const std::vector<double>& time, int count, double t_end) {
   if (time.empty()) throw ConfigError("deployment frames: the run has no samples");
@@ -29,7 +29,7 @@ std::vector<std::size_t> frame_samples(const std::vector<double>& time, int coun
   return out;
 }
 
-double deployment_frames_end(const DeploymentResult& r) {
+double deployment_frames_end(const bodies::DeploymentResult& r) {
   double last = 0;
   for (const auto& h : r.hinges) {
     if (h.lock_time < 0) return r.time.empty() ? 0.0 : r.time.back();
@@ -38,7 +38,7 @@ double deployment_frames_end(const DeploymentResult& r) {
   return last + 1.0;
 }
 
-render::Scene deployment_scene(const std::vector<SurfaceMesh>& deployed, const std::vector<RigidPose>& poses) {
+render::Scene deployment_scene(const std::vector<SurfaceMesh>& deployed, const std::vector<bodies::RigidPose>& poses) {
   if (deployed.size() != poses.size()) {
     throw ConfigError("deployment_scene: " + std::to_string(deployed.size()) + " plate meshes but " +
                       std::to_string(poses.size()) + " poses");
@@ -84,7 +84,7 @@ std::string time_label(double t) {
   return s.str();
 }
 
-std::vector<render::Scene> scenes_at(const std::vector<SurfaceMesh>& deployed, const DeploymentResult& r,
+std::vector<render::Scene> scenes_at(const std::vector<SurfaceMesh>& deployed, const bodies::DeploymentResult& r,
                                      const std::vector<std::size_t>& samples) {
   std::vector<render::Scene> out;
   for (std::size_t k : samples) out.push_back(deployment_scene(deployed, r.plate_poses.at(k)));
@@ -103,7 +103,7 @@ render::SnapshotOptions frame_options(int w, int h) {
 
 }  // namespace
 
-DeploymentFrameFiles write_deployment_frames(const std::vector<SurfaceMesh>& deployed, const DeploymentResult& r,
+DeploymentFrameFiles write_deployment_frames(const std::vector<SurfaceMesh>& deployed, const bodies::DeploymentResult& r,
                                              const std::filesystem::path& dir, render::SnapshotRenderer& renderer,
                                              const DeploymentFrameOptions& opt) {
   if (r.plate_poses.size() != r.time.size()) {
@@ -117,7 +117,7 @@ DeploymentFrameFiles write_deployment_frames(const std::vector<SurfaceMesh>& dep
     const auto samples = frame_samples(r.time, opt.sheet_frames, t_end);
     const auto scenes = scenes_at(deployed, r, samples);
     auto o = frame_options(opt.sheet_width, opt.sheet_height);
-    o.camera = fixed_camera(scenes, render::CameraPreset::isometric, o);
+    o.camera = fixed_camera(scenes, render::CameraPreset::Isometric, o);
     std::vector<render::Image> images;
     std::vector<std::string> captions;
     for (std::size_t i = 0; i < scenes.size(); ++i) {
@@ -140,7 +140,7 @@ DeploymentFrameFiles write_deployment_frames(const std::vector<SurfaceMesh>& dep
     const auto samples = frame_samples(r.time, opt.gif_frames, t_end);
     const auto scenes = scenes_at(deployed, r, samples);
     auto o = frame_options(opt.gif_width, opt.gif_height);
-    o.camera = fixed_camera(scenes, render::CameraPreset::isometric, o);
+    o.camera = fixed_camera(scenes, render::CameraPreset::Isometric, o);
     std::vector<render::Image> frames;
     const std::string folder = opt.stem + "_frames";
     std::filesystem::create_directories(dir / folder);
@@ -164,4 +164,4 @@ DeploymentFrameFiles write_deployment_frames(const std::vector<SurfaceMesh>& dep
   return files;
 }
 
-}  // namespace rtb
+}  // namespace rtb::verify

@@ -14,7 +14,7 @@
 #include "render/snapshot_options.h"
 #include "render/snapshot_renderer.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 // Indices of `count` (>= 1) samples nearest to evenly spaced times from time.front() to t_end (clamped to the
 // last sample); ConfigError for an empty time list or count < 1.
@@ -22,11 +22,11 @@ std::vector<std::size_t> frame_samples(const std::vector<double>& time, int coun
 
 // The end of the interesting part of a run: one second after the last latch, or the end of the run when a
 // hinge never latched.
-double deployment_frames_end(const DeploymentResult& result);
+double deployment_frames_end(const bodies::DeploymentResult& result);
 
 // The plates at one sample: every deployed mesh moved by its pose (poses[p] for mesh p), plain grey
 // surfaces. ConfigError when the counts differ.
-render::Scene deployment_scene(const std::vector<SurfaceMesh>& deployed, const std::vector<RigidPose>& poses);
+render::Scene deployment_scene(const std::vector<SurfaceMesh>& deployed, const std::vector<bodies::RigidPose>& poses);
 
 // A camera with a fixed view (fit_to_bounds false) that frames every scene in the viewport of `options`.
 render::Camera fixed_camera(const std::vector<render::Scene>& scenes, render::CameraPreset preset,
@@ -50,8 +50,8 @@ struct DeploymentFrameFiles {
 };
 
 // Renders and writes the contact sheet, the GIF and the ParaView series into `dir` (an existing folder).
-DeploymentFrameFiles write_deployment_frames(const std::vector<SurfaceMesh>& deployed, const DeploymentResult& result,
+DeploymentFrameFiles write_deployment_frames(const std::vector<SurfaceMesh>& deployed, const bodies::DeploymentResult& result,
                                              const std::filesystem::path& dir, render::SnapshotRenderer& renderer,
                                              const DeploymentFrameOptions& options = {});
 
-}  // namespace rtb
+}  // namespace rtb::verify

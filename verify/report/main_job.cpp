@@ -7,12 +7,12 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/staged_folder.h"
-#include "verify/report/report_format.h"
+#include "core/number_format.h"
+#include "core/rms.h"
 #include "verify/report/report_sections.h"
 
-namespace rtb {
+namespace rtb::verify {
 
-using report::fmt;
 
 namespace {
 
@@ -39,10 +39,10 @@ void build_report(const StructureSpec& spec, const std::filesystem::path& dir, c
   if (options.images) renderer = std::make_unique<render::SnapshotRenderer>();
 
   Report::progress("building the truth plant");
-  TruthPlant plant(build_structure_model(spec));
+  bodies::TruthPlant plant(bodies::build_structure_model(spec));
   rep.json["dof"] = plant.dof();
   Report::progress("factorising the tangent stiffness");
-  StaticSolver solver(plant);
+  bodies::StaticSolver solver(plant);
   ReportContext ctx{spec, plant, solver, renderer.get(), std::nullopt, std::nullopt};
 
   structure_section(rep, ctx);
@@ -61,7 +61,7 @@ void build_report(const StructureSpec& spec, const std::filesystem::path& dir, c
 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   rep.json["wall_s"] = wall;
-  rep.md << "---\nWritten by `rtb run` in " << fmt(wall) << " s.\n";
+  rep.md << "---\nWritten by `rtb run` in " << format_number(wall) << " s.\n";
   check_listed_files(rep);
   write_file_atomic(dir / "report.json", rep.json.dump(1) + "\n");
   write_file_atomic(dir / "report.md", rep.md.str());
@@ -77,4 +77,4 @@ void run_main_job(const StructureSpec& spec, const std::filesystem::path& out_di
   Report::progress("wrote " + (out_dir / "report.md").string());
 }
 
-}  // namespace rtb
+}  // namespace rtb::verify

@@ -14,7 +14,7 @@
 
 #include "core/structure_spec.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 struct MainJobOptions {
   bool validation = true;   // run the textbook validation summary
@@ -24,4 +24,4 @@ struct MainJobOptions {
 
 void run_main_job(const StructureSpec& spec, const std::filesystem::path& out_dir, const MainJobOptions& options = {});
 
-}  // namespace rtb
+}  // namespace rtb::verify

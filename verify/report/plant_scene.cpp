@@ -3,19 +3,19 @@
 
 #include "bodies/plate_mesher.h"
 
-namespace rtb {
+namespace rtb::verify {
 
-Eigen::VectorXd plate_normal_displacement(const StructureModel& model, int k, const Eigen::MatrixX3d& d) {
+Eigen::VectorXd plate_normal_displacement(const bodies::StructureModel& model, int k, const Eigen::MatrixX3d& d) {
   const auto& ids = model.plate_nodes[k];
   Eigen::VectorXd w(ids.size());
   for (std::size_t i = 0; i < ids.size(); ++i) {
     const Eigen::Vector3d& X = model.nodes[ids[i]].position;
-    w[int(i)] = d.row(ids[i]).dot(surface_normal(model.spec.surface, X.x(), X.y()).transpose());
+    w[int(i)] = d.row(ids[i]).dot(bodies::surface_normal(model.spec.surface, X.x(), X.y()).transpose());
   }
   return w;
 }
 
-render::Scene plant_scene(const StructureModel& model, const Eigen::MatrixX3d& d, const std::vector<int>& plates) {
+render::Scene plant_scene(const bodies::StructureModel& model, const Eigen::MatrixX3d& d, const std::vector<int>& plates) {
   render::Scene scene;
   const bool deformed = d.rows() == int(model.nodes.size());
   std::vector<int> which = plates;
@@ -52,7 +52,7 @@ render::Scene plant_scene(const StructureModel& model, const Eigen::MatrixX3d& d
   }
   render::LineLayer act;
   act.lines.name = "actuators";
-  act.style = render::LineStyle::lines;
+  act.style = render::LineStyle::Lines;
   act.colour = {200, 40, 40};
   act.width_px = 3.0;
   std::vector<int> chosen;
@@ -77,4 +77,4 @@ render::Scene plant_scene(const StructureModel& model, const Eigen::MatrixX3d& d
   return scene;
 }
 
-}  // namespace rtb
+}  // namespace rtb::verify

@@ -11,7 +11,7 @@
 #include "thermal/thermal_case.h"
 #include "verify/report/plant_scene.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 namespace {
 
@@ -24,20 +24,20 @@ std::string hour_text(double hour) {
 }  // namespace
 
 SnapshotSubject snapshot_subject_from_name(const std::string& name) {
-  if (name == "structure") return SnapshotSubject::structure;
-  if (name == "mode") return SnapshotSubject::mode;
-  if (name == "load-case") return SnapshotSubject::load_case;
-  if (name == "thermal") return SnapshotSubject::thermal;
+  if (name == "structure") return SnapshotSubject::Structure;
+  if (name == "mode") return SnapshotSubject::Mode;
+  if (name == "load-case") return SnapshotSubject::LoadCase;
+  if (name == "thermal") return SnapshotSubject::Thermal;
   throw ConfigError("--what " + name + ": expected structure, mode, load-case or thermal");
 }
 
 void parse_snapshot_range(const std::string& text, PlantSnapshotRequest& r) {
   if (text == "auto") {
-    r.range = render::RangeMode::automatic;
+    r.range = render::RangeMode::Automatic;
     return;
   }
   if (text == "symmetric") {
-    r.range = render::RangeMode::symmetric;
+    r.range = render::RangeMode::Symmetric;
     return;
   }
   Eigen::VectorXd v;
@@ -49,12 +49,12 @@ void parse_snapshot_range(const std::string& text, PlantSnapshotRequest& r) {
   if (v.size() != 2 || !(v(0) < v(1))) {
     throw ConfigError("--range " + text + ": expected two numbers MIN,MAX in micrometres with MIN < MAX");
   }
-  r.range = render::RangeMode::fixed;
+  r.range = render::RangeMode::Fixed;
   r.range_min = v(0) * 1e-6;
   r.range_max = v(1) * 1e-6;
 }
 
-std::vector<int> plate_indices(const StructureModel& model, const std::vector<std::string>& names) {
+std::vector<int> plate_indices(const bodies::StructureModel& model, const std::vector<std::string>& names) {
   std::vector<int> out;
   for (const auto& n : names) {
     int found = -1;
@@ -78,7 +78,7 @@ Eigen::MatrixX3d unit_peak_mode_shape(const Eigen::MatrixX3d& t, double peak) {
   return t * ((t(r, c) > 0 ? 1.0 : -1.0) * peak / norm);
 }
 
-PlantSnapshot displacement_snapshot(const StructureModel& model, const Eigen::MatrixX3d& d,
+PlantSnapshot displacement_snapshot(const bodies::StructureModel& model, const Eigen::MatrixX3d& d,
                                     const PlantSnapshotRequest& q, const std::string& title,
                                     const std::string& field_label) {
   PlantSnapshot s;
@@ -100,20 +100,20 @@ PlantSnapshot displacement_snapshot(const StructureModel& model, const Eigen::Ma
   return s;
 }
 
-PlantSnapshot plant_snapshot(TruthPlant& plant, const PlantSnapshotRequest& q) {
-  const StructureModel& model = plant.model();
+PlantSnapshot plant_snapshot(bodies::TruthPlant& plant, const PlantSnapshotRequest& q) {
+  const bodies::StructureModel& model = plant.model();
   std::string where;
   if (!q.plates.empty()) {
     for (std::size_t i = 0; i < q.plates.size(); ++i) where += (i ? ", " : ", plate ") + model.spec.plates.at(q.plates[i]).name;
   }
   switch (q.what) {
-    case SnapshotSubject::structure:
+    case SnapshotSubject::Structure:
       return displacement_snapshot(model, Eigen::MatrixX3d(), q, model.spec.name + where, "");
-    case SnapshotSubject::mode: {
+    case SnapshotSubject::Mode: {
       if (q.mode < 1) throw ConfigError("--mode " + std::to_string(q.mode) + ": modes are numbered from 1");
-      ModalOptions mo;
+      bodies::ModalOptions mo;
       mo.count = q.mode;
-      const auto modes = analyse_modes(plant, mo);
+      const auto modes = bodies::analyse_modes(plant, mo);
       if (int(modes.translations.size()) < q.mode) {
         throw ConfigError("--mode " + std::to_string(q.mode) + ": only " + std::to_string(modes.translations.size()) +
                           " modes were found");
@@ -123,7 +123,7 @@ PlantSnapshot plant_snapshot(TruthPlant& plant, const PlantSnapshotRequest& q) {
       return displacement_snapshot(model, unit_peak_mode_shape(modes.translations[q.mode - 1]), q, t.str(),
                                    "Normal displacement, 1 mm peak");
     }
-    case SnapshotSubject::load_case: {
+    case SnapshotSubject::LoadCase: {
       const LoadCase* lc = nullptr;
       std::string all;
       for (const auto& c : model.spec.load_cases) {
@@ -134,18 +134,18 @@ PlantSnapshot plant_snapshot(TruthPlant& plant, const PlantSnapshotRequest& q) {
         throw ConfigError("--load-case " + q.load_case + ": the description has no such load case (load cases: " +
                           (all.empty() ? std::string("none") : all) + ")");
       }
-      StaticSolver solver(plant);
-      const auto r = solver.solve(build_load_case(model, *lc));
+      bodies::StaticSolver solver(plant);
+      const auto r = solver.solve(bodies::build_load_case(model, *lc));
       return displacement_snapshot(model, r.displacement, q, "Static load case " + lc->name + where,
                                    "Normal displacement");
     }
-    case SnapshotSubject::thermal: {
+    case SnapshotSubject::Thermal: {
       thermal::check_hour(q.hour);
       const auto tcase = make_thermal_case(model, q.season);
       const double stress_free = stress_free_temperature(model, tcase);
       const auto day = thermal_fields(tcase, {q.hour});
       const auto load = thermal_load_case(model, day.steps.at(0), stress_free, "thermal");
-      StaticSolver solver(plant);
+      bodies::StaticSolver solver(plant);
       const auto r = solver.solve(load);
       return displacement_snapshot(model, r.displacement, q,
                                    std::string("Thermal deformation, ") + thermal::season_name(q.season.kind) + " " +
@@ -156,4 +156,4 @@ PlantSnapshot plant_snapshot(TruthPlant& plant, const PlantSnapshotRequest& q) {
   throw ConfigError("plant_snapshot: unknown subject");
 }
 
-}  // namespace rtb
+}  // namespace rtb::verify

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-namespace rtb {
+namespace rtb::verify {
 
 struct Report {
   std::filesystem::path dir;   // the folder being written (the staging folder of the main job; exists)
@@ -26,4 +26,4 @@ struct Report {
   static void progress(const std::string& what) { std::cerr << "rtb run: " << what << "\n"; }
 };
 
-}  // namespace rtb
+}  // namespace rtb::verify

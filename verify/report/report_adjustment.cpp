@@ -6,18 +6,19 @@
 #include <sstream>
 
 #include "core/atomic_file.h"
-#include "verify/report/report_format.h"
+#include "core/number_format.h"
+#include "core/rms.h"
 #include "render/line_plot.h"
 #include "verify/adjustment/adjustment_campaign.h"
 #include "verify/report/plant_scene.h"
 #include "verify/thermal/thermal_load.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 namespace {
 
 // Figure 7: the normal displacement of every sensor node against the adjustment step.
-void figure7(const AdjustmentCase& c, const StructureModel& model, const std::filesystem::path& file,
+void figure7(const AdjustmentCase& c, const bodies::StructureModel& model, const std::filesystem::path& file,
              const std::string& title) {
   const auto set = adjustment_set(model, c.set);
   render::LinePlotSpec plot;
@@ -80,7 +81,7 @@ void snapshots(Report& rep, AdjustmentPlant& adj, const AdjustmentCase& c, rende
   auto scene_after = plant_scene(model, after.displacement, set.plates);
   render::SnapshotOptions o;
   o.deformation_scale = render::auto_deformation_scale(scene_before);
-  o.range = render::RangeMode::fixed;
+  o.range = render::RangeMode::Fixed;
   const double m = c.run.before().panel.cwiseAbs().maxCoeff();  // the field is in metres (shown in um)
   o.range_min = -m;
   o.range_max = m;
@@ -98,8 +99,8 @@ void snapshots(Report& rep, AdjustmentPlant& adj, const AdjustmentCase& c, rende
 
 void adjustment_section(Report& rep, ReportContext& ctx) {
   const StructureSpec& spec = ctx.spec;
-  TruthPlant& plant = ctx.plant;
-  StaticSolver& solver = ctx.solver;
+  bodies::TruthPlant& plant = ctx.plant;
+  bodies::StaticSolver& solver = ctx.solver;
   render::SnapshotRenderer* renderer = ctx.renderer;
   const auto& model = plant.model();
   if (model.actuators.empty()) return;
@@ -115,15 +116,15 @@ void adjustment_section(Report& rep, ReportContext& ctx) {
     Report::progress("shape adjustment: LQR on " + p.name + " with the description's stacks");
     bool has = false;
     for (const auto& a : model.actuators) has = has || model.spec.plates[a.plate].name == p.name;
-    if (has) limited.push_back(campaign.run(p.name, ControllerKind::lqr, "measured", co));
+    if (has) limited.push_back(campaign.run(p.name, ControllerKind::Lqr, "measured", co));
   }
   Report::progress("shape adjustment: LQR on the whole antenna with the description's stacks");
-  limited.push_back(campaign.run("all", ControllerKind::lqr, "measured", co));
+  limited.push_back(campaign.run("all", ControllerKind::Lqr, "measured", co));
   for (const auto& c : limited) js["description_stacks"].push_back(adjustment_json(c));
 
   Report::progress("shape adjustment: unlimited stroke (a second truth plant)");
-  TruthPlant plant_u(build_structure_model(with_unlimited_stroke(spec)));
-  StaticSolver solver_u(plant_u);
+  bodies::TruthPlant plant_u(bodies::build_structure_model(with_unlimited_stroke(spec)));
+  bodies::StaticSolver solver_u(plant_u);
   AdjustmentCampaign campaign_u(plant_u, solver_u, base);
   std::vector<AdjustmentCase> unlimited;
   // The paper's plate when the description has it with actuators, else the first plate that has actuators.
@@ -139,13 +140,13 @@ void adjustment_section(Report& rep, ReportContext& ctx) {
   }
   for (const char* m : {"paper", "modal", "modal_pair", "modal_residual"}) {
     Report::progress("shape adjustment, unlimited stroke: " + paper_plate + ", LQR on the " + m + " model");
-    unlimited.push_back(campaign_u.run(paper_plate, ControllerKind::lqr, m, co));
+    unlimited.push_back(campaign_u.run(paper_plate, ControllerKind::Lqr, m, co));
   }
   // LQR on each of the other plates, for the per-plate before/after snapshots.
   for (const auto& c : limited) {
     if (c.set == paper_plate || c.set == "all") continue;
     Report::progress("shape adjustment, unlimited stroke: " + c.set + ", lqr on the measured model");
-    unlimited.push_back(campaign_u.run(c.set, ControllerKind::lqr, "measured", co));
+    unlimited.push_back(campaign_u.run(c.set, ControllerKind::Lqr, "measured", co));
   }
   for (const auto& c : unlimited) js["unlimited_stroke"].push_back(adjustment_json(c));
 
@@ -154,7 +155,7 @@ void adjustment_section(Report& rep, ReportContext& ctx) {
             "actuators' reflector nodes, the controller's accumulated forces are applied as voltages (Eq. 16) and the "
             "equilibrium is solved each step; " << co.loop.max_steps << " adjustments. Panel = every surface node of "
             "the plate(s); LSQ bound = the least-squares optimum over the panel with these actuators (unconstrained "
-            "voltages). Ruze loss at " << report::fmt(co.loop.ruze_frequency_hz / 1e9) << " GHz in report.json.\n\n"
+            "voltages). Ruze loss at " << format_number(co.loop.ruze_frequency_hz / 1e9) << " GHz in report.json.\n\n"
          << "### With the description's stacks (voltage range limits the stroke)\n\n"
          << adjustment_markdown_table(limited) << "\n"
          << "### Stroke limit lifted (what stacks of unlimited stroke would do)\n\n"
@@ -179,7 +180,7 @@ void adjustment_section(Report& rep, ReportContext& ctx) {
     const auto& c = *std::find_if(limited.begin(), limited.end(), [&](const auto& x) { return x.set == paper_plate; });
     // The stacks' range as the description gives it (the first actuator of the plate), and what the loop did.
     const auto& piezo = model.actuators[std::size_t(adjustment_set(model, c.set).actuators.front())].piezo;
-    const std::string range = report::fmt(piezo.voltage_min) + ".." + report::fmt(piezo.voltage_max) + " V";
+    const std::string range = format_number(piezo.voltage_min) + ".." + format_number(piezo.voltage_max) + " V";
     int saturated = 0;
     for (const auto& s : c.run.steps) saturated += s.saturated ? 1 : 0;
     figure7(c, model, rep.dir / "figure7_nodes_stacks.png", "Figure 7: " + c.set + ", LQR, stacks " + range);
@@ -206,4 +207,4 @@ void adjustment_section(Report& rep, ReportContext& ctx) {
   }
 }
 
-}  // namespace rtb
+}  // namespace rtb::verify

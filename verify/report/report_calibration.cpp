@@ -4,7 +4,7 @@
 #include "verify/paper/paper_calibration.h"
 #include "verify/report/report_sections.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 void calibration_section(Report& rep, ReportContext& ctx, const std::string& plate) {
   rep.md << "## Calibration against the paper\n\n";
@@ -22,4 +22,4 @@ void calibration_section(Report& rep, ReportContext& ctx, const std::string& pla
   }
 }
 
-}  // namespace rtb
+}  // namespace rtb::verify

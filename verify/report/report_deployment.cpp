@@ -3,26 +3,26 @@
 #include "bodies/deployment.h"
 #include "render/line_plot.h"
 #include "verify/report/deployment_frames.h"
-#include "verify/report/report_format.h"
+#include "core/number_format.h"
+#include "core/rms.h"
 #include "verify/report/report_sections.h"
 
-namespace rtb {
+namespace rtb::verify {
 
-using report::fmt;
 
 void deployment_section(Report& rep, ReportContext& ctx) {
   Report::progress("deployment and locking sequence");
-  const DeploymentModel model(ctx.spec);
-  DeploymentOptions opt;
+  const bodies::DeploymentModel model(ctx.spec);
+  bodies::DeploymentOptions opt;
   opt.progress = [](double t) {
-    if (std::fmod(t, 5.0) < 1.0) Report::progress("deployment t = " + fmt(t) + " s");
+    if (std::fmod(t, 5.0) < 1.0) Report::progress("deployment t = " + format_number(t) + " s");
   };
   const auto r = model.run(opt);
   rep.md << "## Deployment and locking\n\nRigid plates on pin hinges with preloaded torsion springs, dampers, hard "
-            "stops and latches; free-floating bus (docs/deployment.md). " << fmt(r.simulated) << " s simulated in "
-         << fmt(r.wall) << " s (" << fmt(r.simulated / r.wall) << " x real time); energy balance error "
-         << fmt(r.energy_error_rel, 2) << ", angular momentum error " << fmt(r.momentum_error_rel, 2)
-         << ", bus attitude change " << fmt(r.bus_attitude_change, 4) << " rad.\n\n"
+            "stops and latches; free-floating bus (docs/deployment.md). " << format_number(r.simulated) << " s simulated in "
+         << format_number(r.wall) << " s (" << format_number(r.simulated / r.wall) << " x real time); energy balance error "
+         << format_number(r.energy_error_rel, 2) << ", angular momentum error " << format_number(r.momentum_error_rel, 2)
+         << ", bus attitude change " << format_number(r.bus_attitude_change, 4) << " rad.\n\n"
          << "| hinge | release [s] | lock [s] | final angle [rad] | target [rad] | peak torque [N m] | latch impulse [N m s] |\n"
             "|---|---|---|---|---|---|---|\n";
   auto& js = rep.json["deployment"];
@@ -34,9 +34,9 @@ void deployment_section(Report& rep, ReportContext& ctx) {
   plot.y_label = "Hinge angle [rad]";
   const Eigen::VectorXd t = Eigen::Map<const Eigen::VectorXd>(r.time.data(), Eigen::Index(r.time.size()));
   for (const auto& h : r.hinges) {
-    rep.md << "| " << h.name << " | " << fmt(h.release_time) << " | " << fmt(h.lock_time, 5) << " | "
-           << fmt(h.final_angle, 7) << " | " << fmt(h.target_angle, 7) << " | " << fmt(h.peak_torque) << " | "
-           << fmt(h.latch_impulse) << " |\n";
+    rep.md << "| " << h.name << " | " << format_number(h.release_time) << " | " << format_number(h.lock_time, 5) << " | "
+           << format_number(h.final_angle, 7) << " | " << format_number(h.target_angle, 7) << " | " << format_number(h.peak_torque) << " | "
+           << format_number(h.latch_impulse) << " |\n";
     js["hinges"].push_back({{"name", h.name}, {"release_time_s", h.release_time}, {"lock_time_s", h.lock_time},
                             {"final_angle_rad", h.final_angle}, {"target_angle_rad", h.target_angle},
                             {"peak_torque_nm", h.peak_torque}, {"latch_impulse_nms", h.latch_impulse}});
@@ -58,4 +58,4 @@ void deployment_section(Report& rep, ReportContext& ctx) {
   rep.file(f.pvd, "deployment time series (ParaView)");
 }
 
-}  // namespace rtb
+}  // namespace rtb::verify

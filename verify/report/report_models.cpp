@@ -13,13 +13,13 @@
 #include "render/line_plot.h"
 #include "verify/paper/paper_data.h"
 #include "verify/paper/plate_comparison.h"
-#include "verify/report/report_format.h"
+#include "core/number_format.h"
+#include "core/rms.h"
 #include "verify/report/report_plots.h"
 #include "verify/report/report_sections.h"
 
-namespace rtb {
+namespace rtb::verify {
 
-using report::fmt;
 
 namespace {
 
@@ -120,7 +120,7 @@ void controllers_section(Report& rep, ReportContext& ctx) {
   }
   for (int k : {0, 1, 2, 3, 6, 12, 30}) {
     rep.md << "| " << k << " |";
-    for (const auto& r : runs) rep.md << " " << fmt(r.y(k, 0)) << " |";
+    for (const auto& r : runs) rep.md << " " << format_number(r.y(k, 0)) << " |";
     rep.md << "\n";
   }
   rep.md << "\nEvery step of every controller: `figure6_trajectories.csv`.\n\n";
@@ -130,4 +130,4 @@ void controllers_section(Report& rep, ReportContext& ctx) {
   rep.file("figure6.png", "Figure 6: node 1 under PI and LQR");
 }
 
-}  // namespace rtb
+}  // namespace rtb::verify

@@ -9,17 +9,16 @@
 #include "render/vtk_file.h"
 #include "verify/report/plant_scene.h"
 #include "verify/report/plant_snapshot.h"
-#include "verify/report/report_format.h"
+#include "core/number_format.h"
+#include "core/rms.h"
 #include "verify/report/report_sections.h"
 #include "verify/surface/surface_error.h"
 #include "verify/surface/surface_error_json.h"
 #include "verify/thermal/thermal_load.h"
 #include "verify/validation/validation_suite.h"
 
-namespace rtb {
+namespace rtb::verify {
 
-using report::fmt;
-using report::rms;
 
 namespace {
 
@@ -54,8 +53,8 @@ void validation_section(Report& rep) {
          << "| case | reference | computed [um] | exact [um] | error | bound | DOF |\n|---|---|---|---|---|---|---|\n";
   auto& js = rep.json["validation"] = nlohmann::json::array();
   for (const auto& c : cases) {
-    rep.md << "| " << c.name << " | " << c.reference << " | " << fmt(c.computed * 1e6, 6) << " | "
-           << fmt(c.exact * 1e6, 6) << " | " << fmt(100 * c.rel_error, 3) << " % | " << fmt(100 * c.tolerance, 3)
+    rep.md << "| " << c.name << " | " << c.reference << " | " << format_number(c.computed * 1e6, 6) << " | "
+           << format_number(c.exact * 1e6, 6) << " | " << format_number(100 * c.rel_error, 3) << " % | " << format_number(100 * c.tolerance, 3)
            << " % | " << c.dof << " |\n";
     js.push_back({{"name", c.name}, {"reference", c.reference}, {"computed_m", c.computed}, {"exact_m", c.exact},
                   {"rel_error", c.rel_error}, {"tolerance", c.tolerance}, {"passed", c.passed()}, {"dof", c.dof}});
@@ -69,7 +68,7 @@ void static_section(Report& rep, ReportContext& ctx) {
   const double factor_s = solver.assemble_seconds() + solver.factor_seconds();
   rep.json["stiffness_factor_s"] = factor_s;
   rep.md << "## Statics of the description's load cases\n\n" << ctx.plant.dof() << " degrees of freedom; stiffness "
-         << "assembly and factorisation " << fmt(factor_s) << " s.\n\n"
+         << "assembly and factorisation " << format_number(factor_s) << " s.\n\n"
          << "| load case | Newton iterations | residual | ";
   for (const auto& p : model.spec.plates) rep.md << p.name << " RMS / max normal [um] | ";
   rep.md << "solve [s] |\n|---|---|---|";
@@ -79,16 +78,16 @@ void static_section(Report& rep, ReportContext& ctx) {
   std::vector<std::pair<std::string, Eigen::MatrixX3d>> shown;
   for (const auto& lc : model.spec.load_cases) {
     Report::progress("static load case " + lc.name);
-    const auto r = solver.solve(build_load_case(model, lc));
+    const auto r = solver.solve(bodies::build_load_case(model, lc));
     nlohmann::json c = {{"name", lc.name}, {"iterations", r.iterations}, {"residual_rel", r.residual_rel},
                         {"at_floor", r.at_floor}, {"solve_s", r.seconds}};
-    rep.md << "| " << lc.name << " | " << r.iterations << " | " << fmt(r.residual_rel, 2) << " | ";
+    rep.md << "| " << lc.name << " | " << r.iterations << " | " << format_number(r.residual_rel, 2) << " | ";
     for (std::size_t k = 0; k < model.spec.plates.size(); ++k) {
       const Eigen::VectorXd w = plate_normal_displacement(model, int(k), r.displacement);
       c["plates"][model.spec.plates[k].name] = {{"rms_normal_m", rms(w)}, {"max_abs_normal_m", w.cwiseAbs().maxCoeff()}};
-      rep.md << fmt(rms(w) * 1e6) << " / " << fmt(w.cwiseAbs().maxCoeff() * 1e6) << " | ";
+      rep.md << format_number(rms(w) * 1e6) << " / " << format_number(w.cwiseAbs().maxCoeff() * 1e6) << " | ";
     }
-    rep.md << fmt(r.seconds) << " |\n";
+    rep.md << format_number(r.seconds) << " |\n";
     for (const auto& cl : r.clamps) {
       c["voltage_clamps"].push_back({{"actuator", cl.actuator}, {"commanded_V", cl.commanded}, {"applied_V", cl.applied}});
     }
@@ -110,9 +109,9 @@ void static_section(Report& rep, ReportContext& ctx) {
 void modes_section(Report& rep, ReportContext& ctx) {
   const auto& model = ctx.model();
   Report::progress("modal analysis (lowest 12 modes)");
-  ModalOptions opt;
+  bodies::ModalOptions opt;
   opt.count = 12;
-  const auto modes = analyse_modes(ctx.plant, opt);
+  const auto modes = bodies::analyse_modes(ctx.plant, opt);
   rep.md << "## Natural modes of the truth plant\n\nLowest " << modes.frequencies_hz.size()
          << " modes (Spectra shift-invert on Simbody's mass matrix and the tangent stiffness; "
          << modes.rigid_body_modes << " rigid-body modes). Classes per plate as in `docs/modes.md`.\n\n| mode | f [Hz] |";
@@ -120,13 +119,13 @@ void modes_section(Report& rep, ReportContext& ctx) {
   rep.md << "\n|---|---|";
   for (std::size_t k = 0; k < model.spec.plates.size(); ++k) rep.md << "---|";
   rep.md << "\n";
-  std::vector<std::vector<PlateModeMeasures>> classes;
-  for (int k = 0; k < int(model.spec.plates.size()); ++k) classes.push_back(classify_plate_modes(model, k, modes));
+  std::vector<std::vector<bodies::PlateModeMeasures>> classes;
+  for (int k = 0; k < int(model.spec.plates.size()); ++k) classes.push_back(bodies::classify_plate_modes(model, k, modes));
   auto& js = rep.json["modes"] = nlohmann::json::array();
   rep.json["rigid_body_modes"] = modes.rigid_body_modes;
   for (int i = 0; i < modes.frequencies_hz.size(); ++i) {
     nlohmann::json m = {{"index", i + 1}, {"frequency_hz", modes.frequencies_hz[i]}};
-    rep.md << "| " << i + 1 << " | " << fmt(modes.frequencies_hz[i], 5) << " |";
+    rep.md << "| " << i + 1 << " | " << format_number(modes.frequencies_hz[i], 5) << " |";
     for (std::size_t k = 0; k < model.spec.plates.size(); ++k) {
       const auto name = mode_class_name(classes[k][i].cls);
       m["class"][model.spec.plates[k].name] = name;
@@ -144,7 +143,7 @@ void modes_section(Report& rep, ReportContext& ctx) {
   if (ctx.renderer && last > first) rep.md << "First elastic mode shapes (1 mm peak translation):\n\n";
   for (int i = first; i < last; ++i) {
     snapshot(rep, ctx, unit_peak_mode_shape(modes.translations[i]),
-             "Mode " + std::to_string(i + 1) + ", " + fmt(modes.frequencies_hz[i], 4) + " Hz",
+             "Mode " + std::to_string(i + 1) + ", " + format_number(modes.frequencies_hz[i], 4) + " Hz",
              "Normal displacement, 1 mm peak", "mode_" + std::to_string(i + 1) + ".png",
              "mode " + std::to_string(i + 1));
   }
@@ -155,8 +154,8 @@ void thermal_section(Report& rep, ReportContext& ctx) {
   Report::progress("thermal deformation at the vernal equinox");
   const auto r = ctx.solver.solve(equinox_load_case(model));
   rep.md << "## Thermal deformation at the vernal equinox\n\nPeriodic transient orbit temperatures (docs/thermal.md) "
-         << "at " << fmt(kEquinoxHour) << " h local time, solved on the truth plant in " << r.iterations
-         << " Newton iterations (residual " << fmt(r.residual_rel, 2) << ").\n\n"
+         << "at " << format_number(kEquinoxHour) << " h local time, solved on the truth plant in " << r.iterations
+         << " Newton iterations (residual " << format_number(r.residual_rel, 2) << ").\n\n"
          << "RMS of the normal displacement: node means about zero and about the best-fit plane (piston and tilt); "
             "area-weighted about zero and about the plate's best-fit rigid body (6 DOF), verify/surface/surface_error.h.\n\n"
          << "| plate | RMS normal [um] | RMS after best-fit plane [um] | RMS area-weighted [um] | "
@@ -167,9 +166,9 @@ void thermal_section(Report& rep, ReportContext& ctx) {
   js["residual_rel"] = r.residual_rel;
   for (int k = 0; k < int(model.spec.plates.size()); ++k) {
     const auto e = plate_surface_error(model, r.displacement, k);
-    rep.md << "| " << model.spec.plates[k].name << " | " << fmt(e.rms * 1e6) << " | " << fmt(e.rms_best_fit_plane * 1e6)
-           << " | " << fmt(e.rms_area * 1e6) << " | " << fmt(e.rms_best_fit_rigid * 1e6) << " | "
-           << fmt(e.max_abs * 1e6) << " |\n";
+    rep.md << "| " << model.spec.plates[k].name << " | " << format_number(e.rms * 1e6) << " | " << format_number(e.rms_best_fit_plane * 1e6)
+           << " | " << format_number(e.rms_area * 1e6) << " | " << format_number(e.rms_best_fit_rigid * 1e6) << " | "
+           << format_number(e.max_abs * 1e6) << " |\n";
     js["plates"][model.spec.plates[k].name] = {{"rms_m", e.rms},
                                                {"rms_best_fit_m", e.rms_best_fit_plane},
                                                {"rms_best_fit_plane_m", e.rms_best_fit_plane},
@@ -178,12 +177,12 @@ void thermal_section(Report& rep, ReportContext& ctx) {
                                                {"max_abs_m", e.max_abs}};
   }
   const auto a = antenna_surface_error(model, r.displacement);
-  rep.md << "| whole antenna (area-weighted) | | | " << fmt(a.rms * 1e6) << " | " << fmt(a.rms_best_fit_rigid * 1e6)
+  rep.md << "| whole antenna (area-weighted) | | | " << format_number(a.rms * 1e6) << " | " << format_number(a.rms_best_fit_rigid * 1e6)
          << " | |\n\n";
   if (a.paraboloid) {
     rep.md << "The whole antenna about its best-fit paraboloid (rigid body and focal length, the figure Ruze's law "
               "takes): "
-           << fmt(a.rms_best_fit_paraboloid * 1e6) << " um, with dF = " << fmt(a.best_paraboloid.focal_change * 1e6)
+           << format_number(a.rms_best_fit_paraboloid * 1e6) << " um, with dF = " << format_number(a.best_paraboloid.focal_change * 1e6)
            << " um.\n";
   } else {
     rep.md << "The description is flat: no focal length to fit, the whole antenna is fitted by its rigid body only.\n";
@@ -195,4 +194,4 @@ void thermal_section(Report& rep, ReportContext& ctx) {
   ctx.thermal = r;
 }
 
-}  // namespace rtb
+}  // namespace rtb::verify

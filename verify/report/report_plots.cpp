@@ -5,7 +5,7 @@
 
 #include "core/error.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 render::LinePlotSpec figure6_plot(const std::vector<lqr::Trajectory>& runs, int node, const std::string& unit) {
   if (runs.empty()) throw ConfigError("figure6_plot: no controller trajectories to plot");
@@ -88,4 +88,4 @@ render::LinePlotSpec convergence_plot(
   return p;
 }
 
-}  // namespace rtb
+}  // namespace rtb::verify

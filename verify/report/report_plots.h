@@ -13,7 +13,7 @@
 #include "render/bar_chart.h"
 #include "render/line_plot.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 // Figure 6: y(k) of output `node` (0-based) of every trajectory against the adjustment step, in the unit of
 // the trajectories' y (`unit`, e.g. "µm"). ConfigError for no trajectories or a node out of range.
@@ -35,4 +35,4 @@ std::vector<int> columns_near(const Eigen::MatrixXd& displacement, int reference
 render::LinePlotSpec convergence_plot(
     const std::string& title, const std::vector<std::pair<std::string, std::vector<reflector::ConvergencePoint>>>& series);
 
-}  // namespace rtb
+}  // namespace rtb::verify

@@ -11,18 +11,18 @@
 #include "verify/paper/plate_models.h"
 #include "verify/report/report.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 struct ReportContext {
   const StructureSpec& spec;
-  TruthPlant& plant;
-  StaticSolver& solver;
+  bodies::TruthPlant& plant;
+  bodies::StaticSolver& solver;
   render::SnapshotRenderer* renderer = nullptr;
   // Filled by thermal_section: the vernal-equinox thermal deformation (the starting point of adjustment).
-  std::optional<StaticResult> thermal;
+  std::optional<bodies::StaticResult> thermal;
   // Filled by plate_models_section: the approximate models of the compared plate (lower_left by default).
   std::optional<PlateModels> plate_models;
-  const StructureModel& model() const { return plant.model(); }
+  const bodies::StructureModel& model() const { return plant.model(); }
 };
 
 void structure_section(Report& rep, ReportContext& ctx);
@@ -45,4 +45,4 @@ void deployment_section(Report& rep, ReportContext& ctx);
 // and after adjustment (verify/report/report_adjustment.cpp).
 void adjustment_section(Report& rep, ReportContext& ctx);
 
-}  // namespace rtb
+}  // namespace rtb::verify

@@ -6,11 +6,11 @@
 #include "core/error.h"
 #include "verify/surface/surface_error.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 namespace {
 
-SurfaceMotionFit panel_fit(const StructureModel& model, const AdjustmentSet& set) {
+SurfaceMotionFit panel_fit(const bodies::StructureModel& model, const AdjustmentSet& set) {
   auto points = surface_points(model, set.panel_nodes);
   const Eigen::Vector3d centroid = area_centroid(points);
   return SurfaceMotionFit(std::move(points), centroid, std::nullopt);
@@ -18,7 +18,7 @@ SurfaceMotionFit panel_fit(const StructureModel& model, const AdjustmentSet& set
 
 }  // namespace
 
-PanelBestFit::PanelBestFit(const StructureModel& model, const AdjustmentSet& set) : fit_(panel_fit(model, set)) {
+PanelBestFit::PanelBestFit(const bodies::StructureModel& model, const AdjustmentSet& set) : fit_(panel_fit(model, set)) {
   const auto sensors = surface_points(model, set.sensor_nodes);
   at_sensors_ = fit_.fitted_at(sensors.position, sensors.normal);
 }
@@ -32,4 +32,4 @@ Eigen::VectorXd PanelBestFit::at_sensors(const Eigen::VectorXd& panel) const {
   return at_sensors_ * panel;
 }
 
-}  // namespace rtb
+}  // namespace rtb::verify

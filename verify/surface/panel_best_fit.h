@@ -12,12 +12,12 @@
 #include "verify/adjustment/adjustment_plant.h"
 #include "verify/surface/surface_motion_fit.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 class PanelBestFit {
  public:
   // Throws InternalError when a panel or sensor node is not a plate node of the model.
-  PanelBestFit(const StructureModel& model, const AdjustmentSet& set);
+  PanelBestFit(const bodies::StructureModel& model, const AdjustmentSet& set);
 
   // Area-weighted RMS of the panel's normal displacements (one per panel node, in set order) about their
   // best-fit rigid body [m].
@@ -31,4 +31,4 @@ class PanelBestFit {
   Eigen::MatrixXd at_sensors_;  // F: sensors x panel nodes
 };
 
-}  // namespace rtb
+}  // namespace rtb::verify

@@ -5,7 +5,7 @@
 #pragma once
 #include <cmath>
 
-namespace rtb {
+namespace rtb::verify {
 
 inline constexpr double kSpeedOfLight = 299792458.0;  // [m/s], exact (SI definition)
 
@@ -15,4 +15,4 @@ inline double ruze_gain_loss_db(double rms, double frequency) {
   return 10.0 * std::log10(std::exp(1.0)) * phase * phase;
 }
 
-}  // namespace rtb
+}  // namespace rtb::verify

@@ -9,25 +9,25 @@
 #include "core/error.h"
 #include "verify/surface/tributary_area.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 namespace {
 
-void check_displacement(const StructureModel& model, const Eigen::MatrixX3d& displacement, const char* who) {
+void check_displacement(const bodies::StructureModel& model, const Eigen::MatrixX3d& displacement, const char* who) {
   if (displacement.rows() != Eigen::Index(model.nodes.size())) {
     throw InternalError(std::string(who) + ": displacement has " + std::to_string(displacement.rows()) +
                      " rows for " + std::to_string(model.nodes.size()) + " nodes");
   }
 }
 
-Eigen::VectorXd normals_of(const StructureModel& model, const Eigen::MatrixX3d& displacement,
+Eigen::VectorXd normals_of(const bodies::StructureModel& model, const Eigen::MatrixX3d& displacement,
                            const std::vector<int>& nodes) {
   Eigen::VectorXd w(Eigen::Index(nodes.size()));
   for (std::size_t i = 0; i < nodes.size(); ++i) w[Eigen::Index(i)] = normal_displacement(model, displacement, nodes[i]);
   return w;
 }
 
-std::vector<int> every_plate_node(const StructureModel& model) {
+std::vector<int> every_plate_node(const bodies::StructureModel& model) {
   std::vector<int> all;
   for (const auto& ids : model.plate_nodes) all.insert(all.end(), ids.begin(), ids.end());
   return all;
@@ -35,12 +35,12 @@ std::vector<int> every_plate_node(const StructureModel& model) {
 
 }  // namespace
 
-double normal_displacement(const StructureModel& model, const Eigen::MatrixX3d& displacement, int node) {
+double normal_displacement(const bodies::StructureModel& model, const Eigen::MatrixX3d& displacement, int node) {
   const Eigen::Vector3d& x = model.nodes[node].position;
-  return displacement.row(node).dot(surface_normal(model.spec.surface, x.x(), x.y()).transpose());
+  return displacement.row(node).dot(bodies::surface_normal(model.spec.surface, x.x(), x.y()).transpose());
 }
 
-SurfacePoints surface_points(const StructureModel& model, const std::vector<int>& nodes) {
+SurfacePoints surface_points(const bodies::StructureModel& model, const std::vector<int>& nodes) {
   std::vector<Eigen::VectorXd> plate_area(model.plate_meshes.size());
   std::vector<int> mesh_index(model.nodes.size(), -1);
   for (std::size_t p = 0; p < model.plate_nodes.size(); ++p) {
@@ -53,14 +53,14 @@ SurfacePoints surface_points(const StructureModel& model, const std::vector<int>
   s.area.resize(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const int id = nodes[std::size_t(i)];
-    if (id < 0 || id >= int(model.nodes.size()) || model.nodes[std::size_t(id)].kind != ModelNode::Kind::Plate ||
+    if (id < 0 || id >= int(model.nodes.size()) || model.nodes[std::size_t(id)].kind != bodies::ModelNode::Kind::Plate ||
         mesh_index[std::size_t(id)] < 0)
       throw InternalError("surface points: model node " + std::to_string(id) + " is not a plate node");
     const auto& node = model.nodes[std::size_t(id)];
     const std::size_t plate = std::size_t(node.owner);
     if (plate_area[plate].size() == 0) plate_area[plate] = tributary_areas(model.plate_meshes[plate]);
     s.position.row(i) = node.position.transpose();
-    s.normal.row(i) = surface_normal(model.spec.surface, node.position.x(), node.position.y()).transpose();
+    s.normal.row(i) = bodies::surface_normal(model.spec.surface, node.position.x(), node.position.y()).transpose();
     s.area[i] = plate_area[plate][mesh_index[std::size_t(id)]];
   }
   return s;
@@ -70,7 +70,7 @@ Eigen::Vector3d area_centroid(const SurfacePoints& points) {
   return (points.position.transpose() * points.area) / points.area.sum();
 }
 
-PlateSurfaceError plate_surface_error(const StructureModel& model, const Eigen::MatrixX3d& displacement, int plate) {
+PlateSurfaceError plate_surface_error(const bodies::StructureModel& model, const Eigen::MatrixX3d& displacement, int plate) {
   if (plate < 0 || plate >= int(model.plate_nodes.size())) {
     throw ModelError("plate_surface_error: no plate " + std::to_string(plate));
   }
@@ -102,7 +102,7 @@ PlateSurfaceError plate_surface_error(const StructureModel& model, const Eigen::
   return e;
 }
 
-AntennaSurfaceError antenna_surface_error(const StructureModel& model, const Eigen::MatrixX3d& displacement) {
+AntennaSurfaceError antenna_surface_error(const bodies::StructureModel& model, const Eigen::MatrixX3d& displacement) {
   check_displacement(model, displacement, "antenna_surface_error");
   const auto ids = every_plate_node(model);
   if (ids.empty()) throw ModelError("antenna_surface_error: the model has no plates");
@@ -133,4 +133,4 @@ AntennaSurfaceError antenna_surface_error(const StructureModel& model, const Eig
   return e;
 }
 
-}  // namespace rtb
+}  // namespace rtb::verify

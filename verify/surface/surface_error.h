@@ -15,7 +15,7 @@
 #include "bodies/structure_model.h"
 #include "verify/surface/surface_motion_fit.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 struct PlateSurfaceError {
   Eigen::VectorXd normal;           // w_n per mesh node [m]
@@ -46,17 +46,17 @@ struct AntennaSurfaceError {
 
 // `displacement`: per model node (StaticResult::displacement). Throw ModelError for a plate index out of
 // range or a model without plates, InternalError for a displacement that does not match the model.
-PlateSurfaceError plate_surface_error(const StructureModel& model, const Eigen::MatrixX3d& displacement, int plate);
-AntennaSurfaceError antenna_surface_error(const StructureModel& model, const Eigen::MatrixX3d& displacement);
+PlateSurfaceError plate_surface_error(const bodies::StructureModel& model, const Eigen::MatrixX3d& displacement, int plate);
+AntennaSurfaceError antenna_surface_error(const bodies::StructureModel& model, const Eigen::MatrixX3d& displacement);
 
 // Normal displacement of one model node of a plate [m].
-double normal_displacement(const StructureModel& model, const Eigen::MatrixX3d& displacement, int node);
+double normal_displacement(const bodies::StructureModel& model, const Eigen::MatrixX3d& displacement, int node);
 
 // Reference positions, design-surface normals and tributary areas (within their plate's mesh) of plate nodes
 // of the model (model node indices). Throws InternalError for a node that is not a plate node.
-SurfacePoints surface_points(const StructureModel& model, const std::vector<int>& nodes);
+SurfacePoints surface_points(const bodies::StructureModel& model, const std::vector<int>& nodes);
 
 // Area centroid of the points [m].
 Eigen::Vector3d area_centroid(const SurfacePoints& points);
 
-}  // namespace rtb
+}  // namespace rtb::verify

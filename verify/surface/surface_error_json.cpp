@@ -1,7 +1,7 @@
 // JSON of the surface-error figures (see surface_error_json.h).
 #include "verify/surface/surface_error_json.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 namespace {
 
@@ -25,4 +25,4 @@ nlohmann::json antenna_error_json(const AntennaSurfaceError& e) {
           {"paraboloid", surface_motion_json(e.best_paraboloid, e.paraboloid)}};
 }
 
-}  // namespace rtb
+}  // namespace rtb::verify

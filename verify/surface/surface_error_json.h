@@ -8,9 +8,9 @@
 
 #include "verify/surface/surface_error.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 nlohmann::json surface_motion_json(const SurfaceMotion& motion, bool with_focal_change);
 nlohmann::json antenna_error_json(const AntennaSurfaceError& error);
 
-}  // namespace rtb
+}  // namespace rtb::verify

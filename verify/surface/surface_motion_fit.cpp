@@ -8,7 +8,7 @@
 #include "core/error.h"
 #include "verify/surface/tributary_area.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 namespace {
 
@@ -124,4 +124,4 @@ Eigen::MatrixXd SurfaceMotionFit::fitted_at(const Eigen::MatrixX3d& position, co
   return rows(position, normal) * pseudo_inverse();
 }
 
-}  // namespace rtb
+}  // namespace rtb::verify

@@ -20,7 +20,7 @@
 #include <optional>
 #include <vector>
 
-namespace rtb {
+namespace rtb::verify {
 
 struct SurfacePoints {
   Eigen::MatrixX3d position;  // r_i [m]
@@ -72,4 +72,4 @@ class SurfaceMotionFit {
   double condition_ = 0;
 };
 
-}  // namespace rtb
+}  // namespace rtb::verify

@@ -7,7 +7,7 @@
 
 #include "core/error.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 Eigen::VectorXd tributary_areas(const SurfaceMesh& mesh) {
   const Eigen::Index n = mesh.nodes.rows();
@@ -39,4 +39,4 @@ double area_weighted_rms(const Eigen::VectorXd& w, const Eigen::VectorXd& area) 
   return std::sqrt(area.dot(w.cwiseAbs2()) / total);
 }
 
-}  // namespace rtb
+}  // namespace rtb::verify

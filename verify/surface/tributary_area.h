@@ -9,7 +9,7 @@
 
 #include "core/surface_mesh.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 // One area per mesh node [m^2] (0 for a node in no cell). Throws ConfigError naming the mesh and the cell for
 // an index out of range, and naming the mesh when its cells have no area at all.
@@ -18,4 +18,4 @@ Eigen::VectorXd tributary_areas(const SurfaceMesh& mesh);
 // sqrt(sum A_i w_i^2 / sum A_i) [unit of w]. Throws InternalError for sizes that differ, ConfigError for no area.
 double area_weighted_rms(const Eigen::VectorXd& w, const Eigen::VectorXd& area);
 
-}  // namespace rtb
+}  // namespace rtb::verify

@@ -9,7 +9,7 @@
 #include "thermal/season.h"
 #include "thermal/surface_optics.h"
 
-namespace rtb {
+namespace rtb::verify {
 namespace {
 
 thermal::FaceOptics optics_of(const SurfaceOpticsSpec& s) {
@@ -26,7 +26,7 @@ Eigen::Matrix3d pointing_rotation(const Eigen::Vector3d& deg) {
 
 // A straight member of beam material `material_name` between two points; its section radiates like a tube of
 // the same perimeter (a box of side b: 4 b / pi, thermal_case.h) and stores rho A c per metre.
-thermal::TrussMemberThermalSpec member_of(const StructureModel& model, const std::string& name,
+thermal::TrussMemberThermalSpec member_of(const bodies::StructureModel& model, const std::string& name,
                                           const std::string& material_name, const Eigen::Vector3d& a,
                                           const Eigen::Vector3d& b) {
   const auto it = model.spec.beam_materials.find(material_name);
@@ -49,7 +49,7 @@ thermal::TrussMemberThermalSpec member_of(const StructureModel& model, const std
 
 }  // namespace
 
-thermal::ThermalCase make_thermal_case(const StructureModel& model, const thermal::Season& season) {
+thermal::ThermalCase make_thermal_case(const bodies::StructureModel& model, const thermal::Season& season) {
   thermal::ThermalCase c;
   c.season = season;
   c.reference_temperature = model.spec.reference_temperature;
@@ -85,7 +85,7 @@ thermal::ThermalDay thermal_fields(const thermal::ThermalCase& thermal_case, con
   return day;
 }
 
-double stress_free_temperature(const StructureModel& model, const thermal::ThermalCase& thermal_case) {
+double stress_free_temperature(const bodies::StructureModel& model, const thermal::ThermalCase& thermal_case) {
   if (!model.spec.thermal || model.spec.thermal->stress_free == StressFreeTemperature::Assembly) {
     return model.spec.reference_temperature;
   }
@@ -103,12 +103,12 @@ double stress_free_temperature(const StructureModel& model, const thermal::Therm
   return count ? sum / double(count) : model.spec.reference_temperature;
 }
 
-ModelLoadCase thermal_load_case(const StructureModel& model, const thermal::ThermalField& field, double stress_free,
+bodies::ModelLoadCase thermal_load_case(const bodies::StructureModel& model, const thermal::ThermalField& field, double stress_free,
                                 const std::string& name) {
   const int nn = int(model.nodes.size());
-  ModelLoadCase lc;
+  bodies::ModelLoadCase lc;
   lc.name = name;
-  lc.actuator_voltage = bias_voltages(model);
+  lc.actuator_voltage = bodies::bias_voltages(model);
   lc.node_dT_mean = Eigen::VectorXd::Zero(nn);
   lc.node_dT_diff = Eigen::VectorXd::Zero(nn);
   lc.beam_dT = Eigen::VectorXd::Zero(int(model.beams.size()));
@@ -149,7 +149,7 @@ ModelLoadCase thermal_load_case(const StructureModel& model, const thermal::Ther
   return lc;
 }
 
-ModelLoadCase orbital_load_case(const StructureModel& model, const thermal::Season& season, double hour) {
+bodies::ModelLoadCase orbital_load_case(const bodies::StructureModel& model, const thermal::Season& season, double hour) {
   thermal::check_hour(hour);
   const auto c = make_thermal_case(model, season);
   const double t0 = stress_free_temperature(model, c);
@@ -158,10 +158,10 @@ ModelLoadCase orbital_load_case(const StructureModel& model, const thermal::Seas
                            std::string(thermal::season_name(season.kind)) + "_" + std::to_string(hour) + "h");
 }
 
-ModelLoadCase equinox_load_case(const StructureModel& model, double hour) {
+bodies::ModelLoadCase equinox_load_case(const bodies::StructureModel& model, double hour) {
   auto lc = orbital_load_case(model, thermal::Season{}, hour);
   lc.name = "vernal_equinox_" + std::to_string(hour) + "h";
   return lc;
 }
 
-}  // namespace rtb
+}  // namespace rtb::verify

@@ -11,7 +11,7 @@
 #include "bodies/structure_model.h"
 #include "thermal/thermal_solver.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 // The hour of "a moment of the vernal equinox" (paper, closed-loop case) used by default: 12:00 local solar
 // time, the sun at the satellite's zenith, full sunlight on the back face (docs/thermal.md, "Coupling").
@@ -19,16 +19,16 @@ inline constexpr double kEquinoxHour = 12.0;
 
 // The thermal case of a model. Without a "thermal" section the thermal/ defaults apply (white-paint front,
 // bare-CFRP back, default sandwich). reference_temperature is the description's reference_temperature_K.
-thermal::ThermalCase make_thermal_case(const StructureModel& model, const thermal::Season& season = {});
+thermal::ThermalCase make_thermal_case(const bodies::StructureModel& model, const thermal::Season& season = {});
 
 // The stress-free temperature [K] of the case: the assembly temperature (reference_temperature_K) or, with
 // "stress_free": "day_mean", the mean of every plate node's face mean and every member temperature over the
 // periodic transient day (24 hourly samples).
-double stress_free_temperature(const StructureModel& model, const thermal::ThermalCase& thermal_case);
+double stress_free_temperature(const bodies::StructureModel& model, const thermal::ThermalCase& thermal_case);
 
 // The load case of one field; temperatures are taken as rises over `stress_free` [K]. Throws ModelError if the
 // field does not match the model (plate or node counts, member counts).
-ModelLoadCase thermal_load_case(const StructureModel& model, const thermal::ThermalField& field, double stress_free,
+bodies::ModelLoadCase thermal_load_case(const bodies::StructureModel& model, const thermal::ThermalField& field, double stress_free,
                                 const std::string& name);
 
 // Fields of a day at the given hours (each in [0, 24)), by the periodic transient (default) or steady state.
@@ -37,10 +37,10 @@ thermal::ThermalDay thermal_fields(const thermal::ThermalCase& thermal_case, con
 
 // The thermal deformation load of `season` at `hour` (periodic transient, stress-free temperature as the
 // description says). Throws ConfigError for an hour outside [0, 24).
-ModelLoadCase orbital_load_case(const StructureModel& model, const thermal::Season& season, double hour);
+bodies::ModelLoadCase orbital_load_case(const bodies::StructureModel& model, const thermal::Season& season, double hour);
 
 // The vernal-equinox thermal deformation load at `hour` (periodic transient, stress-free temperature as the
 // description says): the starting point of closed-loop shape adjustment.
-ModelLoadCase equinox_load_case(const StructureModel& model, double hour = kEquinoxHour);
+bodies::ModelLoadCase equinox_load_case(const bodies::StructureModel& model, double hour = kEquinoxHour);
 
-}  // namespace rtb
+}  // namespace rtb::verify

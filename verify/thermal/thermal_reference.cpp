@@ -7,13 +7,13 @@
 #include "core/error.h"
 #include "verify/thermal/thermal_load.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 std::string ThermalReference::label() const {
   switch (kind) {
-    case Kind::assembly: return "assembly";
-    case Kind::day_mean: return "day-mean";
-    case Kind::hour: return fmt::format("hour {:g}", hour);
+    case Kind::Assembly: return "assembly";
+    case Kind::DayMean: return "day-mean";
+    case Kind::Hour: return fmt::format("hour {:g}", hour);
   }
   return "assembly";
 }
@@ -22,7 +22,7 @@ ThermalReference parse_thermal_reference(const std::string& text) {
   ThermalReference r;
   if (text == "assembly") return r;
   if (text == "day-mean") {
-    r.kind = ThermalReference::Kind::day_mean;
+    r.kind = ThermalReference::Kind::DayMean;
     return r;
   }
   std::size_t used = 0;
@@ -35,18 +35,18 @@ ThermalReference parse_thermal_reference(const std::string& text) {
   if (used != text.size() || text.empty() || !(h >= 0 && h < 24)) {
     throw ConfigError("--reference " + text + ": expected assembly, day-mean or an hour in [0, 24)");
   }
-  r.kind = ThermalReference::Kind::hour;
+  r.kind = ThermalReference::Kind::Hour;
   r.hour = h;
   return r;
 }
 
-Eigen::MatrixX3d reference_displacement(StaticSolver& solver, const StructureModel& model,
+Eigen::MatrixX3d reference_displacement(bodies::StaticSolver& solver, const bodies::StructureModel& model,
                                         const thermal::ThermalCase& thermal_case, double stress_free,
                                         thermal::ThermalMethod method, const ThermalReference& reference) {
   Eigen::MatrixX3d u = Eigen::MatrixX3d::Zero(Eigen::Index(model.nodes.size()), 3);
-  if (reference.kind == ThermalReference::Kind::assembly) return u;
+  if (reference.kind == ThermalReference::Kind::Assembly) return u;
   std::vector<double> hours;
-  if (reference.kind == ThermalReference::Kind::hour) hours.push_back(reference.hour);
+  if (reference.kind == ThermalReference::Kind::Hour) hours.push_back(reference.hour);
   else for (int h = 0; h < 24; ++h) hours.push_back(h);
   const auto day = thermal_fields(thermal_case, hours, method);
   for (const auto& f : day.steps) {
@@ -55,4 +55,4 @@ Eigen::MatrixX3d reference_displacement(StaticSolver& solver, const StructureMod
   return u / double(day.steps.size());
 }
 
-}  // namespace rtb
+}  // namespace rtb::verify

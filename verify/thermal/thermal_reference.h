@@ -9,11 +9,11 @@
 #include "bodies/static_solver.h"
 #include "thermal/thermal_solver.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 struct ThermalReference {
-  enum class Kind { assembly, hour, day_mean } kind = Kind::assembly;
-  double hour = 0;             // Kind::hour: local solar time [h] in [0, 24)
+  enum class Kind { Assembly, Hour, DayMean } kind = Kind::Assembly;
+  double hour = 0;             // Kind::Hour: local solar time [h] in [0, 24)
   std::string label() const;   // "assembly", "day-mean" or "hour 6"
 };
 
@@ -22,8 +22,8 @@ ThermalReference parse_thermal_reference(const std::string& text);
 
 // u_ref for every model node (rows as StaticResult::displacement) on the plant of `solver`: zero for the
 // assembly state, else the solved thermal state(s) of `season` by `method` (and the same stress-free temperature).
-Eigen::MatrixX3d reference_displacement(StaticSolver& solver, const StructureModel& model,
+Eigen::MatrixX3d reference_displacement(bodies::StaticSolver& solver, const bodies::StructureModel& model,
                                         const thermal::ThermalCase& thermal_case, double stress_free,
                                         thermal::ThermalMethod method, const ThermalReference& reference);
 
-}  // namespace rtb
+}  // namespace rtb::verify

@@ -5,7 +5,7 @@
 
 #include "bodies/static_solver.h"
 
-namespace rtb {
+namespace rtb::verify {
 
 namespace {
 
@@ -36,15 +36,15 @@ struct Solved {
 };
 
 Solved solve_centre(const StructureSpec& spec, const LoadCase& lc) {
-  auto model = build_structure_model(spec);
-  const auto load = build_load_case(model, lc);
+  auto model = bodies::build_structure_model(spec);
+  const auto load = bodies::build_load_case(model, lc);
   Solved r;
   r.D = model.shell_sections[0].D(0, 0);
   r.S = model.shell_sections[0].S(0, 0);
   const int node = model.plate_node_near({"plate", {0.5, 0.5}});
-  TruthPlant plant(std::move(model));
+  bodies::TruthPlant plant(std::move(model));
   r.dof = plant.dof();
-  StaticSolver solver(plant);
+  bodies::StaticSolver solver(plant);
   r.w = solver.solve(load).displacement(node, 2);
   return r;
 }
@@ -124,11 +124,11 @@ std::vector<ValidationCase> run_validation_suite() {
   t.beam = "b";
   t.force = Eigen::Vector3d(0, 0, -10);
   tip.point_forces.push_back(t);
-  auto model = build_structure_model(beam);
-  const auto load = build_load_case(model, tip);
+  auto model = bodies::build_structure_model(beam);
+  const auto load = bodies::build_load_case(model, tip);
   const int tip_node = model.beam_end_nodes[0][1];
-  TruthPlant plant(std::move(model));
-  StaticSolver solver(plant);
+  bodies::TruthPlant plant(std::move(model));
+  bodies::StaticSolver solver(plant);
   const double w = solver.solve(load).displacement(tip_node, 2);
   const double I = 0.05 * 0.001 / 12, As = 5.0 / 6.0 * 0.005;
   out.push_back(make("cantilever beam, tip load", "P L^3/(3 E I) + P L/(G A_s)", w,
@@ -136,4 +136,4 @@ std::vector<ValidationCase> run_validation_suite() {
   return out;
 }
 
-}  // namespace rtb
+}  // namespace rtb::verify

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace rtb {
+namespace rtb::verify {
 
 struct ValidationCase {
   std::string name;
@@ -19,4 +19,4 @@ struct ValidationCase {
 
 std::vector<ValidationCase> run_validation_suite();
 
-}  // namespace rtb
+}  // namespace rtb::verify
