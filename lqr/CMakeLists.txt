@@ -5,6 +5,9 @@ find_package(LAPACK REQUIRED)
 add_library(rtb_lqr
   csv_matrix.cpp
   riccati_preconditions.cpp
+  dare_identity_closed_form.cpp
+  dare_doubling.cpp
+  dare_schur.cpp
   dare.cpp
   dlqr.cpp
   actuator_limits.cpp

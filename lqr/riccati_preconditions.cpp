@@ -151,7 +151,7 @@ void check_riccati_dimensions(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B
   check_finite(R, "R");
 }
 
-void check_riccati_weights(const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R) {
+WeightSpectrum check_riccati_weights(const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R) {
   check_symmetric(R, "R");
   check_symmetric(Q, "Q");
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> er(0.5 * (R + R.transpose()), Eigen::EigenvaluesOnly);
@@ -167,6 +167,11 @@ void check_riccati_weights(const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R) {
   if (qmin < -static_cast<double>(Q.rows()) * 100.0 * kEps * qmax)
     throw ModelError("Q is not positive semidefinite (smallest eigenvalue " + fmt(qmin) +
                      "); state weights must be >= 0");
+  WeightSpectrum w;
+  w.q_min = qmin;
+  w.q_max = qmax;
+  w.q_positive_definite = qmin > kRankTolerance * qmax;
+  return w;
 }
 
 namespace {

@@ -15,8 +15,18 @@ inline constexpr double kMarginalMargin = 1e-8;
 void check_riccati_dimensions(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
                               const Eigen::MatrixXd& R);
 
-// R symmetric positive definite, Q symmetric positive semidefinite. Throws rtb::ModelError.
-void check_riccati_weights(const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R);
+// What the weight check learnt about Q: its extreme eigenvalues and whether it is positive definite to the
+// PBH rank threshold (lambda_min > sqrt(eps) lambda_max, the threshold of the A = I detectability test).
+// A positive definite Q makes (A, Q) detectable for every A, so the PBH detectability test can be skipped.
+struct WeightSpectrum {
+  double q_min = 0.0;
+  double q_max = 0.0;
+  bool q_positive_definite = false;
+};
+
+// R symmetric positive definite, Q symmetric positive semidefinite. Throws rtb::ModelError. Costs two
+// symmetric eigenvalue computations (no eigenvectors).
+WeightSpectrum check_riccati_weights(const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R);
 
 // PBH tests: rank [A - lambda I, B] = n and rank [A - lambda I; Q^(1/2)] = n for every eigenvalue lambda
 // of A with |lambda| >= 1 (Hautus 1969). Throws rtb::ModelError; for A = I (the adjustment model

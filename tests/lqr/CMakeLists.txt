@@ -1,5 +1,5 @@
 rtb_test(lqr_tests LABEL unit
-  SOURCES csv_matrix_test.cpp dare_test.cpp riccati_preconditions_test.cpp controllers_test.cpp
+  SOURCES csv_matrix_test.cpp dare_test.cpp dare_paths_test.cpp riccati_preconditions_test.cpp controllers_test.cpp
           paper_reproduction_test.cpp paper_data_facts_test.cpp
   LIBS rtb_lqr rtb_lqr_sb02od)
 
