@@ -1,7 +1,10 @@
 // Modal analysis of the default antenna (7984 DOF): the lowest 20 modes (stiffness and mass assembly,
 // shift-invert factorisation, Lanczos iterations) with the plant already built, and the per-plate
-// classification of those modes. Budget: 20 modes in at most 3 s.
+// classification of those modes; the reference in the same run: one sparse LDL^T factorisation (AMD) of
+// K - sigma M, the factorisation the shift-invert Lanczos uses. Budget: 20 modes in at most 3 s.
 #include <benchmark/benchmark.h>
+
+#include <Eigen/SparseCholesky>
 
 #include "bodies/mode_classifier.h"
 #include "core/spec_json.h"
@@ -25,6 +28,22 @@ void BM_LowestTwentyModes(benchmark::State& state) {
   state.counters["f1_hz"] = f1;
 }
 BENCHMARK(BM_LowestTwentyModes)->Unit(benchmark::kMillisecond);
+
+void BM_OneShiftedFactorisation(benchmark::State& state) {
+  TruthPlant plant(build_structure_model(default_antenna_spec()));
+  plant.reset_configuration();
+  const Eigen::SparseMatrix<double> K = plant.tangent_stiffness();
+  const Eigen::SparseMatrix<double> M = plant.mass_matrix();
+  // The cost does not depend on the shift; 1e-3 s^-2 is far below the lowest eigenvalue (about 2e4 s^-2).
+  const Eigen::SparseMatrix<double> A = K - 1e-3 * M;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt;
+  for (auto _ : state) {
+    ldlt.compute(A);
+    benchmark::DoNotOptimize(ldlt.vectorD().data());
+  }
+  state.counters["dof"] = double(A.rows());
+}
+BENCHMARK(BM_OneShiftedFactorisation)->Unit(benchmark::kMillisecond);
 
 void BM_ClassifyPlates(benchmark::State& state) {
   TruthPlant plant(build_structure_model(default_antenna_spec()));

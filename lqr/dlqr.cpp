@@ -19,6 +19,7 @@ LqrDesign dlqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::
   LqrDesign d;
   d.S = dare.S;
   d.residual = dare.residual;
+  d.riccati_path = dare.path;
   const Eigen::MatrixXd G = B.transpose() * d.S * B + 0.5 * (R + R.transpose());
   d.K = G.llt().solve(B.transpose() * d.S * A);
   Eigen::EigenSolver<Eigen::MatrixXd> es(A - B * d.K, false);

@@ -58,7 +58,7 @@ void run_lqr(const LqrOptions& o) {
     for (Eigen::Index i = 0; i < d.closed_loop_eigenvalues.size(); ++i)
       eig.push_back({d.closed_loop_eigenvalues(i).real(), d.closed_loop_eigenvalues(i).imag()});
     nlohmann::json out = {{"K", matrix_json(d.K)}, {"S", matrix_json(d.S)}, {"closed_loop_eigenvalues", eig},
-                          {"residual", d.residual}};
+                          {"residual", d.residual}, {"riccati_path", lqr::dare_path_name(d.riccati_path)}};
     std::cout << out.dump(2) << "\n";
     return;
   }
@@ -70,7 +70,8 @@ void run_lqr(const LqrOptions& o) {
     const auto z = d.closed_loop_eigenvalues(i);
     std::cout << z.real() << ", " << z.imag() << ", " << std::abs(z) << "\n";
   }
-  std::cout << "\nrelative Riccati residual: " << d.residual << "\n";
+  std::cout << "\nrelative Riccati residual: " << d.residual << " (" << lqr::dare_path_name(d.riccati_path)
+            << " path)\n";
 }
 
 }  // namespace
@@ -87,7 +88,7 @@ void add_lqr_command(CLI::App& root) {
   auto* rd = cmd->add_option("--r-diag", opts->r_diag, "Diagonal of R, comma separated");
   q->excludes(qd);
   r->excludes(rd);
-  cmd->add_flag("--json", opts->json, "Print {K, S, closed_loop_eigenvalues, residual} as JSON");
+  cmd->add_flag("--json", opts->json, "Print {K, S, closed_loop_eigenvalues, residual, riccati_path} as JSON");
   cmd->callback([opts] { run_lqr(*opts); });
 }
 

@@ -9,7 +9,7 @@ if(TARGET rtb)
   function(rtb_lqr_cli_test name rc regex)
     rtb_cli_test(LqrCli.${name} unit ${rc} "${regex}" "" ${ARGN})
   endfunction()
-  rtb_lqr_cli_test(PaperJson 0 "\"K\": \\[.*20\\.3958618.*\"S\":.*\"closed_loop_eigenvalues\":.*\"residual\""
+  rtb_lqr_cli_test(PaperJson 0 "\"K\": \\[.*20\\.3958618.*\"S\":.*\"closed_loop_eigenvalues\":.*\"residual\":.*\"riccati_path\": \"identity_closed_form\""
                    lqr --b ${ex}/Z.csv --q ${ex}/Q.csv --r ${ex}/R.csv --json)
   rtb_lqr_cli_test(DiagonalLists 0 "relative Riccati residual"
                    lqr --b ${ex}/Z.csv --q-diag 5000,2000,2000,10000,10000,15000,5000,50000 --r-diag 1,1,1,1,1,1,1,1)

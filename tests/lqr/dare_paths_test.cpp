@@ -6,10 +6,13 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <limits>
 #include <string>
+#include <tuple>
+#include <utility>
 
 #include "core/error.h"
 #include "lqr/dare.h"
@@ -101,8 +104,9 @@ TEST(LqrDarePaths, ClosedFormAgreesWithSb02odAndHasASmallResidual) {
     ASSERT_TRUE(sol.has_value()) << "n = " << n;
     expect_good_solution(p, *sol, DarePath::identity_closed_form, "closed form");
     // The closed loop I - BK has the eigenvalues 1 / (1 + x_i) the closed form returns. I - BK is
-    // diagonalised by F V (header), so by Bauer-Fike its computed eigenvalues move by at most
-    // cond(F V) = cond(B L^-T) times the rounding of forming B K (n eps ||B|| ||K||); factor 10 for safety.
+    // diagonalised by F V (header), so by Bauer-Fike (Golub & Van Loan 2013, Thm. 7.2.2) its eigenvalues
+    // move by at most cond(F V) = cond(B L^-T) times the rounding of forming B K (n eps ||B|| ||K||);
+    // factor 10 for safety.
     const Eigen::MatrixXd K = (p.B.transpose() * sol->S * p.B + p.R).ldlt().solve(p.B.transpose() * sol->S);
     const Eigen::MatrixXd Ac = Eigen::MatrixXd::Identity(n, n) - p.B * K;
     Eigen::VectorXd direct = Eigen::EigenSolver<Eigen::MatrixXd>(Ac, false).eigenvalues().real();
@@ -195,7 +199,8 @@ TEST(LqrDarePaths, IllConditionedBStillMeetsTheResidual) {
   UniformSource rng(51);
   auto p = identity_problem(rng, 8);
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(p.B, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const Eigen::VectorXd s = Eigen::VectorXd::LinSpaced(8, 0.0, -7.0).unaryExpr([](double e) { return std::pow(10.0, e); });
+  const Eigen::VectorXd s =
+      Eigen::VectorXd::LinSpaced(8, 0.0, -7.0).unaryExpr([](double e) { return std::pow(10.0, e); });
   p.B = svd.matrixU() * s.asDiagonal() * svd.matrixV().transpose();
   const auto sol = solve_dare(p.A, p.B, p.Q, p.R);
   std::cout << "cond(B) = 1e7: path " << dare_path_name(sol.path) << "\n";
