@@ -46,6 +46,20 @@ void BM_LoadCaseAfterFactorisation(benchmark::State& state) {
 }
 BENCHMARK(BM_LoadCaseAfterFactorisation)->Unit(benchmark::kMillisecond);
 
+// The floor of a load case: one forward and back substitution with the cached factor, on the right-hand side
+// the load case starts from (the generalized force of the reference configuration under the same load).
+void BM_BareSolve(benchmark::State& state) {
+  const Antenna a;
+  TruthPlant plant(a.model);
+  StaticSolver solver(plant);
+  plant.reset_configuration();
+  plant.set_load(a.load);
+  const Eigen::VectorXd f = plant.generalized_force();
+  for (auto _ : state) benchmark::DoNotOptimize(solver.solve_linear(f).data());
+  state.counters["dof"] = plant.dof();
+}
+BENCHMARK(BM_BareSolve)->Unit(benchmark::kMillisecond);
+
 void BM_LocalEnergyMinimizer(benchmark::State& state) {
   const Antenna a;
   TruthPlant plant(a.model);

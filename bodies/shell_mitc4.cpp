@@ -100,34 +100,29 @@ ElementResult24 shell_mitc4(const ShellSection& s, const ShellElementInput& in) 
   return shell_mitc4_from_displacements(s, in, u);
 }
 
-ElementResult24 shell_mitc4_from_displacements(const ShellSection& s, const ShellElementInput& in,
-                                               const std::array<Eigen::Vector3d, 4>& u) {
-  ShellElementInput chk = in;
-  chk.x = u;  // only finiteness is checked on x
-  check_input(chk);
+ShellReference shell_mitc4_reference(const ShellSection& s, const ShellElementInput& in) {
+  for (int i = 0; i < 4; ++i) {
+    if (!in.X[i].allFinite() || !std::isfinite(in.dT_mean[i]) || !std::isfinite(in.dT_diff[i]))
+      throw ModelError("shell element: non-finite input at node " + std::to_string(i));
+  }
   // geometry relative to the reference centroid: P_i (reference) and r_i = P_i + (u_i - u_c) (current), so
   // that round-off scales with the element size and the displacements, not with the distance from the origin
-  Vec3x Xc = Vec3x::Zero(), uc = Vec3x::Zero();
+  Vec3x Xc = Vec3x::Zero();
+  for (int i = 0; i < 4; ++i) Xc += in.X[i].cast<long double>() / 4.0L;
+  ShellReference ref;
+  std::array<Eigen::Vector3d, 4> P;
   for (int i = 0; i < 4; ++i) {
-    Xc += in.X[i].cast<long double>() / 4.0L;
-    uc += u[i].cast<long double>() / 4.0L;
-  }
-  std::array<Vec3x, 4> Px, rx;
-  std::array<Eigen::Vector3d, 4> P, rcur;
-  for (int i = 0; i < 4; ++i) {
-    Px[i] = in.X[i].cast<long double>() - Xc;
-    rx[i] = Px[i] + (u[i].cast<long double>() - uc);
-    P[i] = Px[i].cast<double>();
-    rcur[i] = rx[i].cast<double>();
+    ref.P[i] = in.X[i].cast<long double>() - Xc;
+    P[i] = ref.P[i].cast<double>();
   }
   element_frame(P);  // geometry checks of the reference (throws ModelError)
-  const AxesX a0 = element_axes(Px);
-  std::array<Vec3x, 4> p3x;
+  const AxesX a0 = element_axes(ref.P);
+  ref.E0 = a0.E;
   std::array<Eigen::Vector3d, 4> p3;
   std::array<Eigen::Vector2d, 4> p;
   for (int i = 0; i < 4; ++i) {
-    p3x[i] = a0.E.transpose() * (Px[i] - a0.c);
-    p3[i] = p3x[i].cast<double>();
+    ref.p3[i] = a0.E.transpose() * (ref.P[i] - a0.c);
+    p3[i] = ref.p3[i].cast<double>();
     p[i] = p3[i].head<2>();
   }
   const double area = 0.5 * (P[2] - P[0]).cross(P[3] - P[1]).norm();
@@ -137,9 +132,29 @@ ElementResult24 shell_mitc4_from_displacements(const ShellSection& s, const Shel
     throw ModelError("shell element: reference quadrilateral is warped: nodes lie " + std::to_string(warp) +
                      " m off their mean plane, more than " + std::to_string(kShellMaxWarpRatio) +
                      " x sqrt(area); refine the mesh");
+  ref.loc = shell_mitc4_local(s, p, in.dT_mean, in.dT_diff);
+  ref.dT_mean = in.dT_mean;
+  ref.dT_diff = in.dT_diff;
+  return ref;
+}
 
-  const LocalShellMatrices loc = shell_mitc4_local(s, p, in.dT_mean, in.dT_diff);
+namespace {
 
+// The current-configuration part: f and energy, and K = T^T K_local T when `K` is given.
+ElementForce24 corotate(const ShellReference& ref, const ShellElementInput& in, const std::array<Eigen::Vector3d, 4>& u,
+                        Eigen::Matrix<double, 24, 24>* K) {
+  ShellElementInput chk = in;
+  chk.x = u;  // only finiteness is checked on x
+  check_input(chk);
+  Vec3x uc = Vec3x::Zero();
+  for (int i = 0; i < 4; ++i) uc += u[i].cast<long double>() / 4.0L;
+  std::array<Vec3x, 4> rx;
+  std::array<Eigen::Vector3d, 4> rcur;
+  for (int i = 0; i < 4; ++i) {
+    rx[i] = ref.P[i] + (u[i].cast<long double>() - uc);
+    rcur[i] = rx[i].cast<double>();
+  }
+  const LocalShellMatrices& loc = ref.loc;
   const Frame fr = element_frame(rcur);
   const AxesX ax = element_axes(rx);
   // local deformations d and T = dd/dq (q per node [theta, x], global)
@@ -148,9 +163,9 @@ ElementResult24 shell_mitc4_from_displacements(const ShellSection& s, const Shel
   const Eigen::Matrix3d Et = fr.E.transpose();
   for (int i = 0; i < 4; ++i) {
     const Eigen::Vector3d r = rcur[i] - fr.c;
-    d.segment<3>(6 * i + 3) = (ax.E.transpose() * (rx[i] - ax.c) - p3x[i]).cast<double>();
+    d.segment<3>(6 * i + 3) = (ax.E.transpose() * (rx[i] - ax.c) - ref.p3[i]).cast<double>();
     const Eigen::Vector3d th =
-        rotation_log_t<long double>(ax.E.transpose() * in.R[i].cast<long double>() * a0.E).cast<double>();
+        rotation_log_t<long double>(ax.E.transpose() * in.R[i].cast<long double>() * ref.E0).cast<double>();
     if (th.norm() > 3.0)
       throw ModelError("shell element: deformational rotation at node " + std::to_string(i) + " is " +
                        std::to_string(th.norm()) + " rad (> 3 rad); the element is torn apart");
@@ -166,12 +181,35 @@ ElementResult24 shell_mitc4_from_displacements(const ShellSection& s, const Shel
     T.block<3, 3>(6 * i + 3, 6 * i + 3) += Et;
   }
 
-  const Eigen::Matrix<double, 24, 1> fl = loc.K * d - loc.F;
-  ElementResult24 out;
+  const Eigen::Matrix<double, 24, 1> Kd = loc.K * d;
+  const Eigen::Matrix<double, 24, 1> fl = Kd - loc.F;
+  ElementForce24 out;
   out.f = T.transpose() * fl;
-  out.K = T.transpose() * loc.K * T;
-  out.K = 0.5 * (out.K + out.K.transpose()).eval();
-  out.energy = 0.5 * d.dot(loc.K * d) - d.dot(loc.F) + loc.c0;
+  if (K) {
+    *K = T.transpose() * loc.K * T;
+    *K = 0.5 * (*K + K->transpose()).eval();
+  }
+  out.energy = 0.5 * d.dot(Kd) - d.dot(loc.F) + loc.c0;
+  return out;
+}
+
+}  // namespace
+
+ElementForce24 shell_mitc4_forces(const ShellReference& ref, const ShellElementInput& in,
+                                  const std::array<Eigen::Vector3d, 4>& u) {
+  return corotate(ref, in, u, nullptr);
+}
+
+ElementResult24 shell_mitc4_from_displacements(const ShellSection& s, const ShellElementInput& in,
+                                               const std::array<Eigen::Vector3d, 4>& u) {
+  ShellElementInput chk = in;
+  chk.x = u;  // only finiteness is checked on x
+  check_input(chk);
+  const ShellReference ref = shell_mitc4_reference(s, in);
+  ElementResult24 out;
+  const ElementForce24 fe = corotate(ref, in, u, &out.K);
+  out.f = fe.f;
+  out.energy = fe.energy;
   return out;
 }
 

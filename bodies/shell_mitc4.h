@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <array>
 
+#include "bodies/shell_mitc4_local.h"
 #include "bodies/shell_section.h"
 
 namespace rtb::fe {
@@ -48,5 +49,29 @@ ElementResult24 shell_mitc4(const ShellSection& s, const ShellElementInput& in);
 // be a floor above 1e-9 of the load scale; prefer this entry point when the state stores displacements.
 ElementResult24 shell_mitc4_from_displacements(const ShellSection& s, const ShellElementInput& in,
                                                const std::array<Eigen::Vector3d, 4>& u);
+
+// The part of the element that depends only on the reference geometry, the section and the temperatures: the
+// reference node coordinates about their centroid, the reference element axes and the local matrices of
+// shell_mitc4_local.h (about 60 % of the element's cost). A caller that evaluates the same element in many
+// configurations (the Newton iterations of a load case) builds it once; shell_mitc4_forces then gives exactly
+// the f and energy of shell_mitc4_from_displacements (the same operations in the same order).
+struct ShellReference {
+  std::array<Eigen::Matrix<long double, 3, 1>, 4> P;    // reference nodes about their centroid (extended precision)
+  std::array<Eigen::Matrix<long double, 3, 1>, 4> p3;   // the same in the reference element axes
+  Eigen::Matrix<long double, 3, 3> E0;                  // reference element axes (columns)
+  LocalShellMatrices loc;
+  std::array<double, 4> dT_mean{}, dT_diff{};           // the temperatures `loc` was built for
+};
+// Reads in.X, in.dT_mean and in.dT_diff; throws rtb::ModelError for degenerate or warped reference geometry.
+ShellReference shell_mitc4_reference(const ShellSection& s, const ShellElementInput& in);
+
+struct ElementForce24 {
+  Eigen::Matrix<double, 24, 1> f;     // as ElementResult24::f
+  double energy;                      // as ElementResult24::energy
+};
+// Forces and energy (no tangent) in the configuration given by in.R and the displacements u; `ref` must have
+// been built from the same in.X and temperatures. Throws rtb::ModelError as shell_mitc4 does.
+ElementForce24 shell_mitc4_forces(const ShellReference& ref, const ShellElementInput& in,
+                                  const std::array<Eigen::Vector3d, 4>& u);
 
 }  // namespace rtb::fe

@@ -127,6 +127,23 @@ struct TruthPlant::Impl {
     return PiezoStack(model.actuators[a].piezo).force(voltage[a], elongation);
   }
 
+  // Per shell: its reference-geometry part (fe::ShellReference), built on first use and rebuilt when the
+  // element's temperatures change (a new load case); the Newton iterations of a load case reuse it.
+  mutable std::vector<fe::ShellReference> shell_ref;
+  mutable std::vector<char> shell_ref_built;
+  const fe::ShellReference& shell_reference(std::size_t e, const fe::ShellElementInput& in) const {
+    if (shell_ref.size() != model.shells.size()) {
+      shell_ref.resize(model.shells.size());
+      shell_ref_built.assign(model.shells.size(), 0);
+    }
+    auto& ref = shell_ref[e];
+    if (!shell_ref_built[e] || ref.dT_mean != in.dT_mean || ref.dT_diff != in.dT_diff) {
+      ref = fe::shell_mitc4_reference(model.shell_sections[model.shells[e].plate], in);
+      shell_ref_built[e] = 1;
+    }
+    return ref;
+  }
+
   // Evaluates every element; adds forces on bodies (if `out` is given) and returns the potential energy.
   double evaluate(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>* out) const {
     const int nn = int(model.nodes.size());
@@ -138,7 +155,8 @@ struct TruthPlant::Impl {
       if (out && node_body[n].isValid()) (*out)[node_body[n]] += SimTK::SpatialVec(to_simtk(moment), to_simtk(force));
     };
     double energy = 0;
-    for (const auto& sh : model.shells) {
+    for (std::size_t e = 0; e < model.shells.size(); ++e) {
+      const auto& sh = model.shells[e];
       // Element coordinates relative to its first node (elements are translation invariant) and the node
       // displacements given separately: round-off then scales with the element size and |u|.
       fe::ShellElementInput in;
@@ -151,7 +169,7 @@ struct TruthPlant::Impl {
         in.dT_mean[a] = load.node_dT_mean.size() ? load.node_dT_mean[n] : 0.0;
         in.dT_diff[a] = load.node_dT_diff.size() ? load.node_dT_diff[n] : 0.0;
       }
-      const auto r = fe::shell_mitc4_from_displacements(model.shell_sections[sh.plate], in, ue);
+      const auto r = fe::shell_mitc4_forces(shell_reference(e, in), in, ue);
       energy += r.energy;
       for (int a = 0; a < 4; ++a) add(sh.nodes[a], -r.f.segment<3>(6 * a), -r.f.segment<3>(6 * a + 3));
     }

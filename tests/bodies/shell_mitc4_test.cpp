@@ -175,6 +175,24 @@ TEST(ShellMitc4, UniformTemperatureGivesFreeExpansionWithoutForce) {
   EXPECT_LT(shell_mitc4(s, expanded(warped)).f.norm(), 0.01 * thermal_scale);
 }
 
+TEST(ShellMitc4, CachedReferencePartGivesTheSameForcesAndEnergy) {
+  // shell_mitc4_forces on a ShellReference performs the operations of shell_mitc4_from_displacements in the
+  // same order, so f and the energy must agree bit for bit (tolerance 0), for a stressed thermal state too.
+  ShellElementInput in = deformed(irregular_element(), 1e-3, 2e-3);
+  in.dT_mean = {10.0, 12.0, 9.0, 11.0};
+  in.dT_diff = {1.0, -0.5, 0.3, 0.8};
+  std::array<Eigen::Vector3d, 4> u;
+  for (int i = 0; i < 4; ++i) u[i] = in.x[i] - in.X[i];
+  const ElementResult24 full = shell_mitc4_from_displacements(sandwich(), in, u);
+  const ShellReference ref = shell_mitc4_reference(sandwich(), in);
+  const ElementForce24 cached = shell_mitc4_forces(ref, in, u);
+  EXPECT_EQ((cached.f - full.f).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(cached.energy, full.energy);
+  // The reference part records the temperatures it was built for (the plant rebuilds it when they change).
+  EXPECT_EQ(ref.dT_mean, in.dT_mean);
+  EXPECT_EQ(ref.dT_diff, in.dT_diff);
+}
+
 TEST(ShellMitc4, DegenerateGeometryIsAModelError) {
   ShellElementInput in = irregular_element();
   ShellElementInput collinear = in;

@@ -286,6 +286,44 @@ TEST(TruthPlant, SameInputGivesBitIdenticalResults) {
   EXPECT_EQ((a - b).cwiseAbs().maxCoeff(), 0.0);
 }
 
+TEST(TruthPlant, LoadCaseAfterAnotherEqualsTheSameCaseOnAFreshPlant) {
+  // The plant keeps each shell's reference-geometry part between evaluations and rebuilds it when the
+  // temperatures change. A thermal case solved after a mechanical one (and that one after the thermal) must
+  // give the displacements of a fresh plant: the same operations, so equal bit for bit (tolerance 0, well
+  // inside the 1e-9 relative that statics promises), with the same iterations and residual.
+  auto spec = coarse_antenna();
+  auto model = build_structure_model(spec);
+  int thermal = -1, mechanical = -1;
+  for (int i = 0; i < int(spec.load_cases.size()); ++i) {
+    const auto lc = build_load_case(model, spec.load_cases[std::size_t(i)]);
+    const bool hot = lc.node_dT_mean.cwiseAbs().maxCoeff() > 0 || lc.node_dT_diff.cwiseAbs().maxCoeff() > 0;
+    int& slot = hot ? thermal : mechanical;
+    if (slot < 0) slot = i;  // the first of each kind
+  }
+  ASSERT_GE(thermal, 0);
+  ASSERT_GE(mechanical, 0);
+  const auto thermal_load = build_load_case(model, spec.load_cases[std::size_t(thermal)]);
+  const auto mechanical_load = build_load_case(model, spec.load_cases[std::size_t(mechanical)]);
+  auto fresh = [&](const ModelLoadCase& load) {
+    TruthPlant plant(model);
+    StaticSolver solver(plant);
+    return solver.solve(load);
+  };
+  TruthPlant plant(model);
+  StaticSolver solver(plant);
+  const auto m1 = solver.solve(mechanical_load);
+  const auto t1 = solver.solve(thermal_load);
+  const auto m2 = solver.solve(mechanical_load);
+  const auto m0 = fresh(mechanical_load), t0 = fresh(thermal_load);
+  EXPECT_EQ((t1.displacement - t0.displacement).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ((t1.rotation - t0.rotation).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ((m1.displacement - m0.displacement).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ((m2.displacement - m0.displacement).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(t1.iterations, t0.iterations);
+  EXPECT_EQ(t1.residual_rel, t0.residual_rel);
+  EXPECT_TRUE(t1.residual_rel < 1e-9 || t1.at_floor);  // StaticOptions::tolerance or the round-off floor
+}
+
 TEST(TruthPlant, DefaultAntennaHasAtLeast5000DegreesOfFreedom) {
   auto model = build_structure_model(default_antenna_spec());
   TruthPlant plant(std::move(model));
