@@ -33,8 +33,11 @@ ElementResult12 beam_timoshenko(const BeamSection& s, const BeamElementInput& in
   return beam_timoshenko_from_displacements(s, in, {in.x[0] - in.X[0], in.x[1] - in.X[1]});
 }
 
-ElementResult12 beam_timoshenko_from_displacements(const BeamSection& s, const BeamElementInput& in,
-                                                   const std::array<Eigen::Vector3d, 2>& u) {
+namespace {
+
+// f and energy, and K = T^T K_local T when `K` is given.
+ElementForce12 beam_element(const BeamSection& s, const BeamElementInput& in, const std::array<Eigen::Vector3d, 2>& u,
+                            Eigen::Matrix<double, 12, 12>* K) {
   BeamElementInput chk = in;
   chk.x = u;  // only finiteness is checked on x
   check_input(s, chk);
@@ -116,13 +119,32 @@ ElementResult12 beam_timoshenko_from_displacements(const BeamSection& s, const B
   Eigen::Matrix<double, 7, 1> Fl = Eigen::Matrix<double, 7, 1>::Zero();
   Fl(0) = s.E * s.A * s.alpha * in.dT;
 
-  const Eigen::Matrix<double, 7, 1> fl = Kl * d - Fl;
-  ElementResult12 out;
+  const Eigen::Matrix<double, 7, 1> Kd = Kl * d;
+  const Eigen::Matrix<double, 7, 1> fl = Kd - Fl;
+  ElementForce12 out;
   out.f = T.transpose() * fl;
-  out.K = T.transpose() * Kl * T;
-  out.K = 0.5 * (out.K + out.K.transpose()).eval();
-  out.energy = 0.5 * d.dot(Kl * d) - d.dot(Fl);
+  if (K) {
+    *K = T.transpose() * Kl * T;
+    *K = 0.5 * (*K + K->transpose()).eval();
+  }
+  out.energy = 0.5 * d.dot(Kd) - d.dot(Fl);
   return out;
+}
+
+}  // namespace
+
+ElementResult12 beam_timoshenko_from_displacements(const BeamSection& s, const BeamElementInput& in,
+                                                   const std::array<Eigen::Vector3d, 2>& u) {
+  ElementResult12 out;
+  const ElementForce12 r = beam_element(s, in, u, &out.K);
+  out.f = r.f;
+  out.energy = r.energy;
+  return out;
+}
+
+ElementForce12 beam_timoshenko_forces(const BeamSection& s, const BeamElementInput& in,
+                                      const std::array<Eigen::Vector3d, 2>& u) {
+  return beam_element(s, in, u, nullptr);
 }
 
 }  // namespace rtb::fe

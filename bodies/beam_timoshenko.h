@@ -37,4 +37,10 @@ ElementResult12 beam_timoshenko(const BeamSection& s, const BeamElementInput& in
 ElementResult12 beam_timoshenko_from_displacements(const BeamSection& s, const BeamElementInput& in,
                                                    const std::array<Eigen::Vector3d, 2>& u);
 
+// f and energy alone (no tangent), exactly those of beam_timoshenko_from_displacements (the same operations):
+// the force evaluations of the Newton iterations need no stiffness.
+struct ElementForce12 { Eigen::Matrix<double, 12, 1> f; double energy; };
+ElementForce12 beam_timoshenko_forces(const BeamSection& s, const BeamElementInput& in,
+                                      const std::array<Eigen::Vector3d, 2>& u);
+
 }  // namespace rtb::fe

@@ -184,7 +184,7 @@ struct TruthPlant::Impl {
       }
       in.up = b.up;
       in.dT = load.beam_dT.size() ? load.beam_dT[int(e)] : 0.0;
-      const auto r = fe::beam_timoshenko_from_displacements(model.beam_sections[b.section], in, ue);
+      const auto r = fe::beam_timoshenko_forces(model.beam_sections[b.section], in, ue);
       energy += r.energy;
       for (int a = 0; a < 2; ++a) add(b.nodes[a], -r.f.segment<3>(6 * a), -r.f.segment<3>(6 * a + 3));
     }

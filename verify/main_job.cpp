@@ -16,6 +16,18 @@ using report::fmt;
 
 namespace {
 
+// Runs one section of the report: its start and its time on the progress line, its wall time in
+// report.json's "section_seconds" (in report order).
+template <class Section>
+void timed_section(Report& rep, const std::string& name, Section&& section) {
+  Report::progress("section " + name + " ...");
+  const auto t0 = std::chrono::steady_clock::now();
+  section();
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  rep.json["section_seconds"].push_back({{"section", name}, {"seconds", s}});
+  Report::progress("section " + name + " done in " + fmt(s) + " s");
+}
+
 // Every file the report lists must be in the folder before it is published.
 void check_listed_files(const Report& rep) {
   if (!rep.json.contains("files")) return;
@@ -38,26 +50,35 @@ void build_report(const StructureSpec& spec, const std::filesystem::path& dir, c
   std::unique_ptr<render::SnapshotRenderer> renderer;
   if (options.images) renderer = std::make_unique<render::SnapshotRenderer>();
 
-  Report::progress("building the truth plant");
-  TruthPlant plant(build_structure_model(spec));
-  rep.json["dof"] = plant.dof();
-  Report::progress("factorising the tangent stiffness");
-  StaticSolver solver(plant);
-  ReportContext ctx{spec, plant, solver, renderer.get(), std::nullopt, std::nullopt};
+  rep.json["section_seconds"] = nlohmann::json::array();
+  std::unique_ptr<TruthPlant> plant_ptr;
+  std::unique_ptr<StaticSolver> solver_ptr;
+  timed_section(rep, "truth plant", [&] {
+    Report::progress("building the truth plant");
+    plant_ptr = std::make_unique<TruthPlant>(build_structure_model(spec));
+    rep.json["dof"] = plant_ptr->dof();
+    Report::progress("factorising the tangent stiffness");
+    solver_ptr = std::make_unique<StaticSolver>(*plant_ptr);
+  });
+  TruthPlant& plant = *plant_ptr;
+  ReportContext ctx{spec, plant, *solver_ptr, renderer.get(), std::nullopt, std::nullopt};
 
-  structure_section(rep, ctx);
-  if (!spec.plates.empty() && !plant.model().actuators.empty()) calibration_section(rep, ctx, options.compared_plate);
-  if (options.validation) validation_section(rep);
-  if (!spec.load_cases.empty()) static_section(rep, ctx);
-  if (!spec.plates.empty()) {
-    modes_section(rep, ctx);
-    thermal_section(rep, ctx);
-    plate_models_section(rep, ctx, options.compared_plate);
+  const bool plates = !spec.plates.empty(), actuators = !plant.model().actuators.empty();
+  timed_section(rep, "structure", [&] { structure_section(rep, ctx); });
+  if (plates && actuators) {
+    timed_section(rep, "calibration", [&] { calibration_section(rep, ctx, options.compared_plate); });
   }
-  controllers_section(rep, ctx);
+  if (options.validation) timed_section(rep, "validation", [&] { validation_section(rep); });
+  if (!spec.load_cases.empty()) timed_section(rep, "statics", [&] { static_section(rep, ctx); });
+  if (plates) {
+    timed_section(rep, "modes", [&] { modes_section(rep, ctx); });
+    timed_section(rep, "thermal", [&] { thermal_section(rep, ctx); });
+    timed_section(rep, "plate models", [&] { plate_models_section(rep, ctx, options.compared_plate); });
+  }
+  timed_section(rep, "controllers", [&] { controllers_section(rep, ctx); });
   // Shape adjustment (docs/adjustment.md) from the equinox thermal deformation, with every controller and model.
-  if (!spec.plates.empty() && !plant.model().actuators.empty()) adjustment_section(rep, ctx);
-  if (spec.deployment) deployment_section(rep, ctx);
+  if (plates && actuators) timed_section(rep, "adjustment", [&] { adjustment_section(rep, ctx); });
+  if (spec.deployment) timed_section(rep, "deployment", [&] { deployment_section(rep, ctx); });
 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   rep.json["wall_s"] = wall;

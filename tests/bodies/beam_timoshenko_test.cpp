@@ -49,6 +49,20 @@ Eigen::Matrix<double, 6, 1> cantilever_tip(const BeamSection& s, const Eigen::Ma
   return r.K.bottomRightCorner<6, 6>().ldlt().solve(load);
 }
 
+TEST(BeamTimoshenko, ForcesWithoutTangentEqualTheFullElement) {
+  // beam_timoshenko_forces performs the same operations as the full element without K: f and the energy must
+  // agree bit for bit (tolerance 0) in a bent, twisted, heated state.
+  BeamElementInput in = member();
+  in.dT = 15.0;
+  in.R[0] = rotation_exp(Eigen::Vector3d(2e-3, -1e-3, 3e-3));
+  in.R[1] = rotation_exp(Eigen::Vector3d(-1e-3, 4e-3, 1e-3));
+  const std::array<Eigen::Vector3d, 2> u{Eigen::Vector3d(1e-4, -2e-4, 3e-4), Eigen::Vector3d(-2e-4, 1e-4, 5e-4)};
+  const ElementResult12 full = beam_timoshenko_from_displacements(truss(), in, u);
+  const ElementForce12 forces = beam_timoshenko_forces(truss(), in, u);
+  EXPECT_EQ((forces.f - full.f).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(forces.energy, full.energy);
+}
+
 TEST(BeamTimoshenko, OneElementCantileverIsExactInBendingAndShear) {
   const BeamSection s = truss();
   const Eigen::Matrix3d E = member_axes();
