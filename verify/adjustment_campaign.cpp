@@ -41,15 +41,52 @@ void check_paper_set(const AdjustmentSet& set, const std::string& what) {
 
 }  // namespace
 
-AdjustmentCampaign::AdjustmentCampaign(TruthPlant& plant, StaticSolver& solver, ModelLoadCase base)
-    : plant_(plant), solver_(solver), base_(std::move(base)) {}
+void CampaignMeasurements::check_same_structure(const TruthPlant& plant, const StaticSolver& solver) {
+  std::vector<PiezoSpec> stacks;
+  for (const auto& a : plant.model().actuators) stacks.push_back(a.piezo);
+  const auto& K = solver.stiffness();
+  if (!stiffness_) {
+    stiffness_ = K;
+    stacks_ = stacks;
+    return;
+  }
+  bool same = stiffness_->rows() == K.rows() && stiffness_->nonZeros() == K.nonZeros() && stacks_.size() == stacks.size();
+  if (same) {
+    const Eigen::SparseMatrix<double> d = *stiffness_ - K;
+    for (Eigen::Index i = 0; i < d.nonZeros() && same; ++i) same = d.valuePtr()[i] == 0.0;
+  }
+  for (std::size_t a = 0; same && a < stacks.size(); ++a) {
+    const auto &p = stacks_[a], &q = stacks[a];
+    same = p.layers == q.layers && p.d33 == q.d33 && p.stiffness == q.stiffness && p.bias == q.bias;
+  }
+  if (!same) throw InternalError("adjustment: measurements shared between campaigns on different structures");
+}
+
+const PlateModels& CampaignMeasurements::plate_models(TruthPlant& plant, StaticSolver& solver, const std::string& plate,
+                                                      int mode_count) {
+  check_same_structure(plant, solver);
+  const auto key = std::make_pair(plate, mode_count);
+  auto it = plate_models_.find(key);
+  if (it == plate_models_.end()) {
+    it = plate_models_.emplace(key, build_plate_models(plant, solver, plate, mode_count, std::nullopt)).first;
+  }
+  return it->second;
+}
+
+AdjustmentCampaign::AdjustmentCampaign(TruthPlant& plant, StaticSolver& solver, ModelLoadCase base,
+                                       std::shared_ptr<CampaignMeasurements> shared)
+    : plant_(plant), solver_(solver), base_(std::move(base)),
+      measured_(shared ? std::move(shared) : std::make_shared<CampaignMeasurements>()) {
+  measured_->check_same_structure(plant_, solver_);
+}
 
 MeasuredInfluence AdjustmentCampaign::influence(const AdjustmentSet& set, ActuatorLoad actuation) {
   if (!all_) all_ = adjustment_set(plant_.model(), "all");
-  auto it = all_influence_.find(actuation);
-  if (it == all_influence_.end()) {
+  auto& store = measured_->influence_;
+  auto it = store.find(actuation);
+  if (it == store.end()) {
     AdjustmentPlant all_plant(solver_, plant_.model(), *all_, base_, actuation);
-    it = all_influence_.emplace(actuation, all_plant.measure_influence()).first;
+    it = store.emplace(actuation, all_plant.measure_influence()).first;
   }
   return slice_influence(it->second, *all_, set);
 }
@@ -69,11 +106,7 @@ Eigen::MatrixXd AdjustmentCampaign::model_z(const AdjustmentSet& set, const std:
   Eigen::Index at = 0;
   for (int p : set.plates) {
     const std::string& name = m.spec.plates[p].name;
-    auto it = plate_models_.find(name);
-    if (it == plate_models_.end()) {
-      it = plate_models_.emplace(name, build_plate_models(plant_, solver_, name, mode_count, std::nullopt)).first;
-    }
-    const auto& pm = it->second;
+    const auto& pm = measured_->plate_models(plant_, solver_, name, mode_count);
     const Eigen::MatrixXd& Zp = model == "paper"        ? pm.paper.Z
                                 : model == "modal"      ? pm.modal.Z
                                 : model == "modal_pair" ? pm.modal_pair

@@ -47,10 +47,33 @@ struct AdjustmentCase {
   LeastSquaresBound bound;        // over the panel of the set
 };
 
+// What campaigns measure on the truth plant and keep: the whole antenna's influence per actuation and the plate
+// models. Neither depends on the base load (the influence is probed from the unloaded structure at the stacks'
+// bias voltages), so every campaign on the same structure (other bases, or the stacks' voltage range lifted,
+// with_unlimited_stroke: the range enters neither the stiffness nor an in-range probe) can share one store and
+// gets bit for bit what it would have measured itself. The store records the first plant's stiffness and stack
+// data; a campaign on a plant that differs in them throws InternalError (sharing would be a bug).
+class CampaignMeasurements {
+ public:
+  // The plate models of `plate` with `mode_count` modes (verify/plate_models.h), built on first use.
+  const PlateModels& plate_models(TruthPlant& plant, StaticSolver& solver, const std::string& plate, int mode_count);
+  // Checks that `solver`'s structure is the one the store measured (the first caller sets it).
+  void check_same_structure(const TruthPlant& plant, const StaticSolver& solver);
+
+ private:
+  friend class AdjustmentCampaign;
+  std::map<ActuatorLoad, MeasuredInfluence> influence_;
+  std::map<std::pair<std::string, int>, PlateModels> plate_models_;
+  std::optional<Eigen::SparseMatrix<double>> stiffness_;
+  std::vector<PiezoSpec> stacks_;
+};
+
 class AdjustmentCampaign {
  public:
   // `base`: the initial deformation load (the equinox thermal case by default, verify/thermal_load.h).
-  AdjustmentCampaign(TruthPlant& plant, StaticSolver& solver, ModelLoadCase base);
+  // `shared`: a store of measurements shared with other campaigns on the same structure (a new one if null).
+  AdjustmentCampaign(TruthPlant& plant, StaticSolver& solver, ModelLoadCase base,
+                     std::shared_ptr<CampaignMeasurements> shared = nullptr);
 
   AdjustmentCase run(const std::string& set, ControllerKind controller, const std::string& model,
                      const AdjustmentCaseOptions& options);
@@ -69,8 +92,7 @@ class AdjustmentCampaign {
   StaticSolver& solver_;
   ModelLoadCase base_;
   std::optional<AdjustmentSet> all_;
-  std::map<ActuatorLoad, MeasuredInfluence> all_influence_;
-  std::map<std::string, PlateModels> plate_models_;
+  std::shared_ptr<CampaignMeasurements> measured_;
 };
 
 // The JSON of one case (`rtb adjust --json`, docs/adjustment.md): {"plate", "controller", "model", "target",

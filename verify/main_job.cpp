@@ -61,7 +61,8 @@ void build_report(const StructureSpec& spec, const std::filesystem::path& dir, c
     solver_ptr = std::make_unique<StaticSolver>(*plant_ptr);
   });
   TruthPlant& plant = *plant_ptr;
-  ReportContext ctx{spec, plant, *solver_ptr, renderer.get(), std::nullopt, std::nullopt};
+  ReportContext ctx{spec, plant, *solver_ptr, renderer.get(), std::nullopt, std::nullopt,
+                    std::make_shared<CampaignMeasurements>()};
 
   const bool plates = !spec.plates.empty(), actuators = !plant.model().actuators.empty();
   timed_section(rep, "structure", [&] { structure_section(rep, ctx); });

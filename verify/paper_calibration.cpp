@@ -44,8 +44,9 @@ void add_z_rows(PaperCalibration& c, const Eigen::MatrixXd& table1_um) {
 // The adjustment from `base`: LQR on the measured Z with the description's stacks. `primary`: the case whose
 // adjustment count and clipping the calibration reports.
 void add_adjustment_rows(PaperCalibration& c, TruthPlant& plant, StaticSolver& solver, const ModelLoadCase& base,
-                         const std::string& plate, const std::string& label, int max_adjustments, bool primary) {
-  AdjustmentCampaign campaign(plant, solver, base);
+                         const std::string& plate, const std::string& label, int max_adjustments, bool primary,
+                         std::shared_ptr<CampaignMeasurements> shared) {
+  AdjustmentCampaign campaign(plant, solver, base, std::move(shared));
   AdjustmentCaseOptions options;
   options.loop.max_steps = max_adjustments;
   const auto run = campaign.run(plate, ControllerKind::lqr, "measured", options);
@@ -86,7 +87,8 @@ double matrix_correlation(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
 }
 
 PaperCalibration paper_calibration(TruthPlant& plant, StaticSolver& solver, const std::string& plate,
-                                   int max_adjustments) {
+                                   int max_adjustments, std::shared_ptr<CampaignMeasurements> shared) {
+  if (!shared) shared = std::make_shared<CampaignMeasurements>();  // one influence measurement for both hours
   const auto& model = plant.model();
   if (!model.spec.find_plate(plate)) throw ConfigError("calibration: the description has no plate '" + plate + "'");
   PaperCalibration c;
@@ -121,7 +123,7 @@ PaperCalibration paper_calibration(TruthPlant& plant, StaticSolver& solver, cons
     c.rows.push_back({label + ": RMS over the panel", "um", kPaperPanelRmsUm, panel.rms * 1e6, ""});
     c.rows.push_back({label + ": largest node displacement", "um", kPaperLargestNodeUm, w.cwiseAbs().maxCoeff() * 1e6,
                       "paper: more than 90"});
-    add_adjustment_rows(c, plant, solver, base, plate, label, max_adjustments, hour == kEquinoxHour);
+    add_adjustment_rows(c, plant, solver, base, plate, label, max_adjustments, hour == kEquinoxHour, shared);
   }
   return c;
 }

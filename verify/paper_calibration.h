@@ -9,11 +9,13 @@
 // stacks (verify/adjustment_campaign.h).
 #pragma once
 #include <Eigen/Core>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "bodies/static_solver.h"
+#include "verify/adjustment_campaign.h"
 
 namespace rtb {
 
@@ -41,8 +43,9 @@ double matrix_correlation(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b);
 
 // The table on `plate` (which must have eight actuators, in the paper's order as named). Throws ConfigError
 // when the plate is missing or has another number of actuators.
+// `shared`: measurements shared with other adjustment campaigns on this plant (verify/adjustment_campaign.h).
 PaperCalibration paper_calibration(TruthPlant& plant, StaticSolver& solver, const std::string& plate = "lower_left",
-                                   int max_adjustments = 5);
+                                   int max_adjustments = 5, std::shared_ptr<CampaignMeasurements> shared = nullptr);
 
 std::string calibration_markdown(const PaperCalibration& c);
 nlohmann::json calibration_json(const PaperCalibration& c);

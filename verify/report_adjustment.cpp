@@ -105,7 +105,7 @@ void adjustment_section(Report& rep, ReportContext& ctx) {
   if (model.actuators.empty()) return;
   Report::progress("shape adjustment: equinox thermal case, influence of every actuator");
   const auto base = equinox_load_case(model);
-  AdjustmentCampaign campaign(plant, solver, base);
+  AdjustmentCampaign campaign(plant, solver, base, ctx.measurements);
   AdjustmentCaseOptions co;
   auto& js = rep.json["adjustment"];
   js["initial_load"] = base.name;
@@ -124,7 +124,7 @@ void adjustment_section(Report& rep, ReportContext& ctx) {
   Report::progress("shape adjustment: unlimited stroke (a second truth plant)");
   TruthPlant plant_u(build_structure_model(with_unlimited_stroke(spec)));
   StaticSolver solver_u(plant_u);
-  AdjustmentCampaign campaign_u(plant_u, solver_u, base);
+  AdjustmentCampaign campaign_u(plant_u, solver_u, base, ctx.measurements);  // the same structure: shares
   std::vector<AdjustmentCase> unlimited;
   // The paper's plate when the description has it with actuators, else the first plate that has actuators.
   std::string paper_plate = limited.front().set;

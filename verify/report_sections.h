@@ -8,6 +8,7 @@
 #include "bodies/static_solver.h"
 #include "bodies/truth_plant.h"
 #include "render/snapshot_renderer.h"
+#include "verify/adjustment_campaign.h"
 #include "verify/plate_models.h"
 #include "verify/report.h"
 
@@ -22,6 +23,9 @@ struct ReportContext {
   std::optional<StaticResult> thermal;
   // Filled by plate_models_section: the approximate models of the compared plate (lower_left by default).
   std::optional<PlateModels> plate_models;
+  // The truth plant's measured influence and plate models, shared by every section that needs them (calibration,
+  // approximate models, adjustment): measured once.
+  std::shared_ptr<CampaignMeasurements> measurements = std::make_shared<CampaignMeasurements>();
   const StructureModel& model() const { return plant.model(); }
 };
 

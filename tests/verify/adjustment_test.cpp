@@ -304,6 +304,31 @@ TEST(AdjustmentNodal, PaperWeightsAreDesignedInThePapersUnits) {
   expect_linear_loop(run, Z, lqr_of(d).gain(), 8e-3);
 }
 
+TEST(AdjustmentCampaign, SharedMeasurementsAreTheOnesEachPlantWouldTake) {
+  // The influence is probed from the unloaded structure within the stacks' range, so a plant with the range
+  // lifted (and a campaign with another base) measures exactly what the description's plant measured: the same
+  // static solves on the same stiffness, bit for bit (tolerance 0).
+  auto& d = rig(Stroke::description);
+  auto& u = rig(Stroke::unlimited);
+  auto shared = std::make_shared<CampaignMeasurements>();
+  AdjustmentCampaign on_description(*d.plant, *d.solver, d.base, shared);
+  AdjustmentCampaign sharing(*u.plant, *u.solver, u.base, shared);
+  AdjustmentCampaign own(*u.plant, *u.solver, u.base);
+  const auto set = adjustment_set(u.plant->model(), "lower_left");
+  const auto measured = on_description.influence(set);
+  const auto from_store = sharing.influence(set);
+  const auto measured_again = own.influence(set);
+  EXPECT_EQ((from_store.sensors - measured.sensors).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ((measured_again.sensors - from_store.sensors).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ((measured_again.panel - from_store.panel).cwiseAbs().maxCoeff(), 0.0);
+  // Another structure (the plates meshed coarser) must not take these measurements.
+  auto coarse = default_antenna_spec();
+  for (auto& p : coarse.plates) p.divisions_u = std::max(4, p.divisions_u / 2);
+  TruthPlant other(build_structure_model(coarse));
+  StaticSolver other_solver(other);
+  EXPECT_THROW(AdjustmentCampaign(other, other_solver, equinox_load_case(other.model()), shared), InternalError);
+}
+
 TEST(AdjustmentNodal, CampaignReportsThePrintedGainsRadiusAndRefusesADivergentLoop) {
   auto& r = rig(Stroke::nodal);
   AdjustmentCampaign campaign(*r.plant, *r.solver, r.base);
