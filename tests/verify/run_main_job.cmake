@@ -1,6 +1,7 @@
 # Runs `rtb run --out OUT` twice (the second run replaces the first) and checks the published folder: exit 0,
 # report.md and report.json present, every file report.json lists exists and is non-empty, the images the
-# report must have (FILES) are among them, and no staging or old folder is left beside OUT.
+# report must have (FILES) are among them, every section's wall time is recorded (section_seconds, each >= 0 and
+# announced on the progress line), and no staging or old folder is left beside OUT.
 # -DRTB=<path> -DOUT=<folder> -DFILES=<;-list of file names>
 cmake_minimum_required(VERSION 3.19)  # string(JSON) and if(IN_LIST) in script mode
 file(REMOVE_RECURSE ${OUT})
@@ -31,6 +32,21 @@ endforeach()
 foreach(f ${FILES})
   if(NOT f IN_LIST listed)
     message(FATAL_ERROR "report.json does not list ${f} (it lists: ${listed})")
+  endif()
+endforeach()
+string(JSON nsec LENGTH "${json}" section_seconds)
+if(nsec LESS 5)
+  message(FATAL_ERROR "report.json records ${nsec} section times; the default antenna has at least 5 sections")
+endif()
+math(EXPR last "${nsec} - 1")
+foreach(i RANGE ${last})
+  string(JSON section GET "${json}" section_seconds ${i} section)
+  string(JSON seconds GET "${json}" section_seconds ${i} seconds)
+  if(seconds LESS 0)
+    message(FATAL_ERROR "section ${section}: negative time ${seconds}")
+  endif()
+  if(NOT err MATCHES "rtb run: section ${section} done in ")
+    message(FATAL_ERROR "the progress line does not report the time of section ${section}")
   endif()
 endforeach()
 get_filename_component(parent ${OUT} DIRECTORY)
