@@ -1,6 +1,6 @@
 // Cost growth of the truth plant with the mesh: the default antenna with every plate's divisions scaled by
-// s = arg / 100 (about 2 000 DOF at s = 0.5, 8 000 at s = 1, 100 000 at s = 3.6; the truss is unchanged), timing
-// the first solve (tangent stiffness assembly, SimplicialLDLT with AMD ordering, one load case), a further load
+// s = arg / 100 (3 100 DOF at s = 0.5, the coarsest that still has a node in the retainer's clamped circle; 8 000 at s = 1, 100 000 at s = 4; the truss is unchanged), timing
+// (CPU time of the process) the first solve (tangent stiffness assembly, SimplicialLDLT with AMD ordering, one load case), a further load
 // case with the factor reused, and the lowest 20 modes (shift-invert Lanczos, bodies/modal_analysis.h), with the
 // process's peak resident memory after each size (sizes run in increasing order, so it is that size's peak).
 // The fitted exponents (time ~ n^p over the sizes) are in docs/performance.md.
@@ -8,8 +8,8 @@
 #include <sys/resource.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
+#include <ctime>
 
 #include "bodies/modal_analysis.h"
 #include "bodies/static_solver.h"
@@ -19,8 +19,11 @@ namespace {
 
 using namespace rtb;
 
-double seconds_of(const std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+// CPU time of the process [s]: on a shared machine the wall time mostly measures the other processes.
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
 double peak_rss_mb() {
@@ -40,24 +43,32 @@ StructureSpec refined_antenna(double s) {
 
 void BM_Scaling(benchmark::State& state) {
   const double s = double(state.range(0)) / 100.0;
-  const StructureModel model = build_structure_model(refined_antenna(s));
+  StructureModel model;
+  try {
+    model = build_structure_model(refined_antenna(s));
+  } catch (const std::exception& e) {  // too coarse for a support (the retainer's clamped circle)
+    state.SkipWithError(e.what());
+    for (auto _ : state) {
+    }
+    return;
+  }
   const ModelLoadCase load = build_load_case(model, model.spec.load_cases[0]);  // LL4 at 100 V
   TruthPlant plant(model);
   double first = 0, per_case = 0, modes = 0;
   int iterations = 0;
   for (auto _ : state) {
-    auto t0 = std::chrono::steady_clock::now();
+    double t0 = cpu_seconds();
     StaticSolver solver(plant);
     solver.solve(load);
-    first = seconds_of(t0);
-    t0 = std::chrono::steady_clock::now();
+    first = cpu_seconds() - t0;
+    t0 = cpu_seconds();
     iterations = solver.solve(load).iterations;
-    per_case = seconds_of(t0);
+    per_case = cpu_seconds() - t0;
     ModalOptions o;
     o.count = 20;
-    t0 = std::chrono::steady_clock::now();
+    t0 = cpu_seconds();
     benchmark::DoNotOptimize(analyse_modes(plant, o).frequencies_hz.data());
-    modes = seconds_of(t0);
+    modes = cpu_seconds() - t0;
   }
   state.counters["dof"] = plant.dof();
   state.counters["first_solve_s"] = first;
@@ -66,7 +77,7 @@ void BM_Scaling(benchmark::State& state) {
   state.counters["newton_iterations"] = iterations;
   state.counters["peak_rss_mb"] = peak_rss_mb();
 }
-BENCHMARK(BM_Scaling)->Arg(50)->Arg(71)->Arg(100)->Arg(141)->Arg(200)->Arg(283)->Arg(360)->Iterations(1)
+BENCHMARK(BM_Scaling)->Arg(50)->Arg(71)->Arg(100)->Arg(141)->Arg(200)->Arg(283)->Arg(400)->Iterations(1)
     ->Unit(benchmark::kSecond);
 
 }  // namespace
