@@ -81,7 +81,7 @@ void snapshots(Report& rep, AdjustmentPlant& adj, const AdjustmentCase& c, rende
   auto scene_after = plant_scene(model, after.displacement, set.plates);
   render::SnapshotOptions o;
   o.deformation_scale = render::auto_deformation_scale(scene_before);
-  o.range = render::RangeMode::Fixed;
+  o.range = render::RangeMode::fixed;
   const double m = c.run.before().panel.cwiseAbs().maxCoeff();  // the field is in metres (shown in um)
   o.range_min = -m;
   o.range_max = m;
@@ -106,7 +106,7 @@ void adjustment_section(Report& rep, ReportContext& ctx) {
   if (model.actuators.empty()) return;
   Report::progress("shape adjustment: equinox thermal case, influence of every actuator");
   const auto base = equinox_load_case(model);
-  AdjustmentCampaign campaign(plant, solver, base);
+  AdjustmentCampaign campaign(plant, solver, base, ctx.measurements);
   AdjustmentCaseOptions co;
   auto& js = rep.json["adjustment"];
   js["initial_load"] = base.name;
@@ -116,16 +116,16 @@ void adjustment_section(Report& rep, ReportContext& ctx) {
     Report::progress("shape adjustment: LQR on " + p.name + " with the description's stacks");
     bool has = false;
     for (const auto& a : model.actuators) has = has || model.spec.plates[a.plate].name == p.name;
-    if (has) limited.push_back(campaign.run(p.name, ControllerKind::Lqr, "measured", co));
+    if (has) limited.push_back(campaign.run(p.name, ControllerKind::lqr, "measured", co));
   }
   Report::progress("shape adjustment: LQR on the whole antenna with the description's stacks");
-  limited.push_back(campaign.run("all", ControllerKind::Lqr, "measured", co));
+  limited.push_back(campaign.run("all", ControllerKind::lqr, "measured", co));
   for (const auto& c : limited) js["description_stacks"].push_back(adjustment_json(c));
 
   Report::progress("shape adjustment: unlimited stroke (a second truth plant)");
   bodies::TruthPlant plant_u(bodies::build_structure_model(with_unlimited_stroke(spec)));
   bodies::StaticSolver solver_u(plant_u);
-  AdjustmentCampaign campaign_u(plant_u, solver_u, base);
+  AdjustmentCampaign campaign_u(plant_u, solver_u, base, ctx.measurements);  // the same structure: shares
   std::vector<AdjustmentCase> unlimited;
   // The paper's plate when the description has it with actuators, else the first plate that has actuators.
   std::string paper_plate = limited.front().set;
@@ -140,13 +140,13 @@ void adjustment_section(Report& rep, ReportContext& ctx) {
   }
   for (const char* m : {"paper", "modal", "modal_pair", "modal_residual"}) {
     Report::progress("shape adjustment, unlimited stroke: " + paper_plate + ", LQR on the " + m + " model");
-    unlimited.push_back(campaign_u.run(paper_plate, ControllerKind::Lqr, m, co));
+    unlimited.push_back(campaign_u.run(paper_plate, ControllerKind::lqr, m, co));
   }
   // LQR on each of the other plates, for the per-plate before/after snapshots.
   for (const auto& c : limited) {
     if (c.set == paper_plate || c.set == "all") continue;
     Report::progress("shape adjustment, unlimited stroke: " + c.set + ", lqr on the measured model");
-    unlimited.push_back(campaign_u.run(c.set, ControllerKind::Lqr, "measured", co));
+    unlimited.push_back(campaign_u.run(c.set, ControllerKind::lqr, "measured", co));
   }
   for (const auto& c : unlimited) js["unlimited_stroke"].push_back(adjustment_json(c));
 
