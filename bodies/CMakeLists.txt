@@ -17,6 +17,8 @@ rtb_warnings(rtb_elements)
 add_library(rtb_bodies
   plate_mesher.cpp
   structure_model.cpp
+  calculix_equivalent.cpp
+  calculix_deck.cpp
   structure_checks.cpp
   truth_plant.cpp
   static_solver.cpp

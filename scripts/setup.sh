@@ -12,6 +12,7 @@ packages=(
   libplplot-dev plplot-driver-cairo
   libgtest-dev libgmock-dev libbenchmark-dev
   clang
+  calculix-ccx
 )
 missing=()
 for p in "${packages[@]}"; do

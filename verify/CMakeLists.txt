@@ -68,6 +68,7 @@ add_executable(rtb
   cli_calibrate.cpp
   cli_adjust.cpp
   cli_render.cpp
+  cli_export.cpp
 )
 target_link_libraries(rtb PRIVATE rtb_verify rtb_thermal_load rtb_bodies rtb_lqr rtb_core CLI11::CLI11)
 rtb_warnings(rtb)

@@ -9,8 +9,9 @@ rtb_test(elements_validation LABEL validation
   LIBS rtb_elements)
 # Truth plant (Simbody): textbook validation and the plant's own mechanics.
 rtb_test(plant_validation_tests LABEL validation SOURCES plant_validation_test.cpp LIBS rtb_bodies)
-# The shared validation pass: each bad input refused with its key path (no Simbody plant is built).
-rtb_test(structure_checks_tests LABEL unit SOURCES structure_checks_test.cpp LIBS rtb_bodies)
+# The shared validation pass: each bad input refused with its key path (no Simbody plant is built); the CalculiX
+# deck writer (plain text, no ccx needed).
+rtb_test(structure_checks_tests LABEL unit SOURCES structure_checks_test.cpp calculix_deck_test.cpp LIBS rtb_bodies)
 rtb_test(truth_plant_tests LABEL unit SOURCES truth_plant_test.cpp mount_and_bias_test.cpp LIBS rtb_bodies)
 # Modal analysis (Spectra shift-invert): small-structure mechanics and classification (unit), textbook plate
 # and beam frequencies (validation).
@@ -19,3 +20,12 @@ rtb_test(modal_validation_tests LABEL validation SOURCES modal_validation_test.c
 # Deployment and latching (Simbody): the one-hinge oscillator, conservation and latch checks; the default sequence.
 rtb_test(deployment_tests LABEL unit SOURCES deployment_test.cpp LIBS rtb_bodies)
 rtb_test(deployment_validation LABEL validation SOURCES deployment_validation_test.cpp LIBS rtb_bodies)
+# CalculiX cross-check (validation): the exported deck run by Debian's ccx against the truth plant at the deck's
+# simplifications. Built only when ccx is installed (scripts/setup.sh installs calculix-ccx).
+find_program(RTB_CCX_EXECUTABLE ccx)
+if(RTB_CCX_EXECUTABLE)
+  rtb_test(calculix_validation_tests LABEL validation SOURCES calculix_validation_test.cpp LIBS rtb_bodies)
+  if(TARGET calculix_validation_tests)
+    target_compile_definitions(calculix_validation_tests PRIVATE RTB_CCX="${RTB_CCX_EXECUTABLE}")
+  endif()
+endif()
