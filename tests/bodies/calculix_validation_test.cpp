@@ -134,7 +134,8 @@ TEST(CalculixValidation, SandwichPlateFrequenciesAndInfluence) {
   // Each code's discretisation error at 16 x 16 from the change between the two meshes, as Roache's grid
   // convergence index (Verification and Validation in Computational Science and Engineering, 1998):
   // GCI = 1.25 |f(16) - f(8)| / (2^p - 1), with the lowest order each element shows on plates: p = 1.6 for RTB's
-  // MITC4 with lumped mass (measured 1.6-1.9 on clamped and free plates, docs/modes.md), p = 1 for ccx's C3D8I
+  // MITC4 with lumped mass (at most 2 for bilinear elements, Strang & Fix, An Analysis of the Finite Element
+  // Method, 1973, Sec. 6.3; 1.6-1.9 measured on clamped and free square plates from 16 to 48 divisions), p = 1 for ccx's C3D8I
   // expansion with consistent mass (measured 0.95-1.7 on these four modes: 8 x 8 is not yet asymptotic for it).
   auto gci = [](double f8, double f16, double p) { return 1.25 * std::abs(f16 - f8) / (std::pow(2.0, p) - 1); };
   for (int i = 0; i < 4; ++i) {
