@@ -267,7 +267,7 @@ CalculixDeck calculix_deck(const StructureModel& m, const CalculixDeckOptions& o
   t += "*INITIAL CONDITIONS, TYPE=TEMPERATURE\nNALL, 0\n";
 
   t += "*STEP\n*FREQUENCY\n" + std::to_string(o.frequency_count) + "\n*END STEP\n";
-  auto static_step = [&](const std::string& name, const std::vector<std::array<double, 8>>& loads, double soak) {
+  auto static_step = [&](const std::string& name, const std::vector<std::array<double, 3>>& loads, double soak) {
     deck.static_steps.push_back(name);
     t += "** static step " + std::to_string(deck.static_steps.size()) + ": " + name + "\n*STEP\n*STATIC\n*CLOAD, OP=NEW\n";
     for (const auto& l : loads) {  // node, dof, value
@@ -282,7 +282,7 @@ CalculixDeck calculix_deck(const StructureModel& m, const CalculixDeckOptions& o
       t += "** load case " + lc.name + " skipped: actuator voltages, forces or temperatures\n";
       continue;
     }
-    std::vector<std::array<double, 8>> loads;
+    std::vector<std::array<double, 3>> loads;
     for (const auto& l : build_load_case(m, lc).loads) {
       for (int d = 0; d < 3; ++d) {
         loads.push_back({double(l.node + 1), double(d + 1), l.force[d]});
@@ -294,7 +294,7 @@ CalculixDeck calculix_deck(const StructureModel& m, const CalculixDeckOptions& o
   for (const auto& a : m.actuators) {
     if (!o.actuator_steps) break;
     const Eigen::Vector3d e = (m.nodes[a.plate_node].position - m.nodes[a.truss_node].position).normalized();
-    std::vector<std::array<double, 8>> loads;
+    std::vector<std::array<double, 3>> loads;
     for (int d = 0; d < 3; ++d) {
       loads.push_back({double(a.plate_node + 1), double(d + 1), e[d]});
       loads.push_back({double(a.truss_node + 1), double(d + 1), -e[d]});
