@@ -62,7 +62,8 @@ Comparison compare(const StructureModel& model, const std::vector<ModelLoadCase>
   const auto deck = calculix_deck(model, o);
   const auto run = test::run_calculix(RTB_CCX, work_dir(name), name, deck.text);
   EXPECT_TRUE(run.ok) << run.log;
-  if (!run.ok) return c;
+  if (!run.ok) return c;  // the folder stays for inspection
+  std::filesystem::remove_all(work_dir(name));
   EXPECT_EQ(run.displacements.size(), cases.size());
   c.f_ccx = run.frequencies_hz;
   TruthPlant plant(calculix_reference_model(model));
