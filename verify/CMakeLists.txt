@@ -69,6 +69,7 @@ add_executable(rtb
   cli/cli_calibrate.cpp
   cli/cli_adjust.cpp
   cli/cli_render.cpp
+  cli/cli_export.cpp
 )
 target_link_libraries(rtb PRIVATE rtb_verify rtb_thermal_load rtb_bodies rtb_lqr rtb_core CLI11::CLI11)
 rtb_warnings(rtb)
