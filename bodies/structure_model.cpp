@@ -141,9 +141,20 @@ StructureModel build_structure_model(const StructureSpec& spec) {
       for (int a = 0; a < 4; ++a) s.nodes[a] = ids[mesh.quads(e, a)];
       const double area = quad_area(m.nodes[s.nodes[0]].position, m.nodes[s.nodes[1]].position,
                                     m.nodes[s.nodes[2]].position, m.nodes[s.nodes[3]].position);
+      // Drilling inertia per unit area j_d = min(I_rot, k_d / omega_d^2): the drilling rotation is fictitious (its
+      // motion is the in-plane translations' and their kinetic energy is in the nodal masses), so it gets the
+      // inertia that puts its uncoupled frequency at kDrillingFrequencyHz, or the section's own when that is
+      // already higher. Element normal from the diagonals (the plane of a flat element).
+      const double kd = sec.drilling_stiffness_factor * sec.A(2, 2);
+      const double wd = 2 * M_PI * kDrillingFrequencyHz;
+      const double jd = std::min(sec.rotary_inertia, kd / (wd * wd));
+      const Eigen::Vector3d normal = ((m.nodes[s.nodes[2]].position - m.nodes[s.nodes[0]].position)
+                                          .cross(m.nodes[s.nodes[3]].position - m.nodes[s.nodes[1]].position))
+                                         .normalized();
       for (int a = 0; a < 4; ++a) {
         m.nodes[s.nodes[a]].mass += sec.areal_mass * area / 4;
         m.nodes[s.nodes[a]].rotary_inertia += sec.rotary_inertia * area / 4;
+        m.nodes[s.nodes[a]].drilling_inertia_correction += (jd - sec.rotary_inertia) * area / 4 * normal * normal.transpose();
       }
       m.shells.push_back(s);
     }

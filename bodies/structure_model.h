@@ -22,9 +22,21 @@ struct ModelNode {
   Fixity fix;
   double mass = 0;            // lumped [kg]
   double rotary_inertia = 0;  // lumped, about every axis through the node [kg m^2]
+  // Shell nodes: the fictitious drilling rotation (about each shell's normal) carries the inertia of the drilling
+  // penalty at kDrillingFrequencyHz in place of the section's rotary inertia. The node's inertia tensor is
+  // rotary_inertia I + drilling_inertia_correction (global axes; negative semi-definite, zero off the shells).
+  Eigen::Matrix3d drilling_inertia_correction = Eigen::Matrix3d::Zero();
   int owner = -1;             // plate index (Plate), beam index (Beam), -1 for truss nodes
   std::string label;          // "lower_left[12,3]", truss node name, "beam[4]"
 };
+
+// Uncoupled frequency of a shell node's drilling rotation, sqrt(k_d / j_d) / (2 pi), with k_d the element's drilling
+// penalty per unit area and j_d the drilling inertia per unit area (structure_model.cpp): far above every
+// frequency of interest (the antenna's and the validation plates' classified modes lie below 5 kHz), so that the
+// fictitious rotation adds no spurious mode there, and below the stiffness scale max K_ii / M_ii of the
+// modal analysis (1e10 to 4e11 rad^2/s^2 against (2 pi 20 kHz)^2 = 1.6e10) so that its shift and rigid-body
+// threshold stay as documented (docs/modes.md).
+constexpr double kDrillingFrequencyHz = 2.0e4;
 
 struct ModelShell {
   std::array<int, 4> nodes{};

@@ -229,8 +229,16 @@ TruthPlant::TruthPlant(StructureModel model) : impl_(std::make_unique<Impl>()) {
     // Lumped mass and rotary inertia; a massless structure (density 0, statics only) gets a token mass so that
     // Simbody's articulated inertias stay regular. It does not enter statics.
     const double m = std::max(node.mass, 1e-9);
+    // Shell nodes: rotary inertia about the in-plane axes, the small drilling inertia about the normal
+    // (structure_model.h). A massless structure keeps the isotropic token inertia.
     const double J = std::max(node.rotary_inertia, 1e-12);
-    const SimTK::Body::Rigid body(SimTK::MassProperties(m, SimTK::Vec3(0), SimTK::Inertia(J)));
+    Eigen::Matrix3d Jt = J * Eigen::Matrix3d::Identity();
+    if (node.rotary_inertia > 1e-12) Jt += node.drilling_inertia_correction;
+    SimTK::Mat33 Js;
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) Js(i, j) = 0.5 * (Jt(i, j) + Jt(j, i));
+    }
+    const SimTK::Body::Rigid body(SimTK::MassProperties(m, SimTK::Vec3(0), SimTK::Inertia(Js)));
     const SimTK::Vec3 p = to_simtk(node.position);
     auto& frames = I.chain_frames[n];
     std::vector<int> ft, fr;

@@ -15,7 +15,7 @@ rtb_test(truth_plant_tests LABEL unit SOURCES truth_plant_test.cpp mount_and_bia
 # Modal analysis (Spectra shift-invert): small-structure mechanics and classification (unit), textbook plate
 # and beam frequencies (validation).
 rtb_test(modal_analysis_tests LABEL unit SOURCES modal_analysis_test.cpp LIBS rtb_bodies)
-rtb_test(modal_validation_tests LABEL validation SOURCES modal_validation_test.cpp LIBS rtb_bodies)
+rtb_test(modal_validation_tests LABEL validation SOURCES modal_validation_test.cpp drilling_modes_test.cpp LIBS rtb_bodies)
 # Deployment and latching (Simbody): the one-hinge oscillator, conservation and latch checks; the default sequence.
 rtb_test(deployment_tests LABEL unit SOURCES deployment_test.cpp LIBS rtb_bodies)
 rtb_test(deployment_validation LABEL validation SOURCES deployment_validation_test.cpp LIBS rtb_bodies)
