@@ -17,6 +17,7 @@ rtb_warnings(rtb_elements)
 add_library(rtb_bodies
   plate_mesher.cpp
   structure_model.cpp
+  plate_point_interpolation.cpp
   structure_checks.cpp
   truth_plant.cpp
   static_solver.cpp

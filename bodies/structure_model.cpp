@@ -4,10 +4,12 @@
 #include "core/piezo_stack.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "bodies/plate_mesher.h"
+#include "bodies/plate_point_interpolation.h"
 #include "core/error.h"
 
 namespace rtb {
@@ -305,12 +307,22 @@ StructureModel build_structure_model(const StructureSpec& spec) {
   for (const auto& p : spec.probes) {
     ModelProbe pr;
     pr.name = p.name;
-    if (p.point) pr.node = node_near(m, *p.point, "probes." + p.name, &pr.snap_distance);
-    else if (!p.truss_node.empty()) pr.node = m.truss_node_index(p.truss_node);
+    if (p.point) {
+      const auto at = interpolate_plate_point(m, *p.point, p.snap, "probes." + p.name);
+      pr.nodes = at.nodes;
+      pr.weights = at.weights;
+      pr.snap_distance = at.snap_distance;
+      pr.snapped = at.snapped;
+      pr.node = at.nodes[std::max_element(at.weights.begin(), at.weights.end()) - at.weights.begin()];
+    } else if (!p.truss_node.empty()) pr.node = m.truss_node_index(p.truss_node);
     else {
       for (std::size_t i = 0; i < spec.beams.size(); ++i) {
         if (spec.beams[i].name == p.beam) pr.node = m.beam_end_nodes[i][1];
       }
+    }
+    if (pr.nodes.empty()) {
+      pr.nodes = {pr.node};
+      pr.weights = {1.0};
     }
     m.probes.push_back(pr);
   }
@@ -352,17 +364,28 @@ ModelLoadCase build_load_case(const StructureModel& m, const LoadCase& lc) {
 
   for (const auto& f : lc.point_forces) {
     NodalLoad l;
+    l.force = f.force;
+    l.moment = f.moment;
+    ModelLoadCase::PointForceLocation where;
     if (!f.truss_node.empty()) l.node = m.truss_node_index(f.truss_node);
     else if (!f.beam.empty()) {
       for (std::size_t i = 0; i < m.spec.beams.size(); ++i) {
         if (m.spec.beams[i].name == f.beam) l.node = m.beam_end_nodes[i][1];
       }
     } else {
-      l.node = node_near(m, f.point, "load_cases." + lc.name + ".point_forces");
+      // Consistent nodal loads N_i F, N_i M of the element containing the point (or the snapped node).
+      const auto at = interpolate_plate_point(m, f.point, f.snap, "load_cases." + lc.name + ".point_forces");
+      where.snapped = at.snapped;
+      where.snap_distance = at.snap_distance;
+      for (std::size_t i = 0; i < at.nodes.size(); ++i) {
+        if (at.weights[i] == 0) continue;
+        out.loads.push_back({at.nodes[i], at.weights[i] * f.force, at.weights[i] * f.moment});
+      }
+      out.point_force_locations.push_back(where);
+      continue;
     }
-    l.force = f.force;
-    l.moment = f.moment;
     out.loads.push_back(l);
+    out.point_force_locations.push_back(where);
   }
 
   // Pressure: consistent nodal forces of the bilinear element, integral of N_i p n dA with a 4 x 4 Gauss rule

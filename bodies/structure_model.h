@@ -69,10 +69,21 @@ struct ModelMount {
   double snap_distance = 0;
 };
 
+// A probe reads sum_i weights_i u(nodes_i): the element's shape functions at a plate point
+// (bodies/plate_point_interpolation.h), or one node (a truss node, a beam end, a snapped plate point).
 struct ModelProbe {
   std::string name;
-  int node = 0;
-  double snap_distance = 0;
+  int node = 0;               // the nearest node (the one used when snapped)
+  double snap_distance = 0;   // [m] from the requested point to the point used (0 when interpolated inside)
+  bool snapped = false;
+  std::vector<int> nodes;
+  std::vector<double> weights;
+  // The probe's displacement from the node displacements (rows: model nodes) [m].
+  Eigen::Vector3d displacement(const Eigen::MatrixX3d& node_u) const {
+    Eigen::Vector3d u = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < nodes.size(); ++i) u += weights[i] * node_u.row(nodes[i]).transpose();
+    return u;
+  }
 };
 
 struct NodalLoad {
@@ -89,6 +100,13 @@ struct ModelLoadCase {
   Eigen::VectorXd node_dT_mean;       // mean temperature rise at each node [K] (plate nodes)
   Eigen::VectorXd node_dT_diff;       // top minus bottom face at each node [K] (plate nodes)
   Eigen::VectorXd beam_dT;            // per beam element [K]
+  // One per point force of the case: a plate point's force is spread over its element's nodes by the shape
+  // functions unless snapped (on request) to the nearest node; the distance to the point used [m].
+  struct PointForceLocation {
+    bool snapped = false;
+    double snap_distance = 0;
+  };
+  std::vector<PointForceLocation> point_force_locations;
 };
 
 struct StructureModel {

@@ -408,11 +408,13 @@ StructureSpec parse_structure_spec(const std::string& json_text, const std::stri
     }
 
     for (const auto& o : root.array_of_objects("probes")) {
-      o.allow_only({"name", "plate", "at_m", "truss_node", "beam"});
+      o.allow_only({"name", "plate", "at_m", "truss_node", "beam", "snap"});
       ProbeSpec p;
       p.name = o.string("name");
       unique(o, "probe", p.name);
       read_target(o, "name", "a probe", p.point, p.truss_node, p.beam);
+      p.snap = o.boolean("snap", false);
+      if (p.snap && !p.point) o.fail("snap", "only a plate point (plate with at_m) can snap to a node");
       s.probes.push_back(p);
     }
 
@@ -432,10 +434,12 @@ StructureSpec parse_structure_spec(const std::string& json_text, const std::stri
         }
       }
       for (const auto& f : o.array_of_objects("point_forces")) {
-        f.allow_only({"plate", "at_m", "truss_node", "beam", "force_N", "moment_Nm"});
+        f.allow_only({"plate", "at_m", "truss_node", "beam", "force_N", "moment_Nm", "snap"});
         PointForce pf;
         std::optional<PlatePoint> point;
         read_target(f, "plate", "a point force", point, pf.truss_node, pf.beam);
+        pf.snap = f.boolean("snap", false);
+        if (pf.snap && !point) f.fail("snap", "only a plate point (plate with at_m) can snap to a node");
         if (point) pf.point = *point;
         pf.force = f.optional_vec3("force_N").value_or(Eigen::Vector3d::Zero());
         pf.moment = f.optional_vec3("moment_Nm").value_or(Eigen::Vector3d::Zero());

@@ -177,6 +177,7 @@ struct ProbeSpec {
   std::optional<PlatePoint> point;              // a reflector node, or
   std::string truss_node;                       // a truss node
   std::string beam;                             // or the end of a beam ("end")
+  bool snap = false;                            // a plate point: read the nearest node, not the interpolation
 };
 
 // Loads of one static case. Temperatures are rises over the stress-free reference temperature.
@@ -193,6 +194,7 @@ struct PointForce {
   std::string beam;          // the end of a beam
   Eigen::Vector3d force = Eigen::Vector3d::Zero();   // [N], global
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();  // [N m], global
+  bool snap = false;         // a plate point: load the nearest node, not the element's nodes (consistent loads)
 };
 
 struct PressureLoad {

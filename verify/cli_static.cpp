@@ -61,7 +61,8 @@ void add_static_command(CLI::App& root) {
       nlohmann::json out;
       out["dof"] = plant.dof();
       out["cases"] = nlohmann::json::array();
-      for (const auto& r : results) {
+      for (std::size_t i = 0; i < results.size(); ++i) {
+        const auto& r = results[i];
         nlohmann::json c;
         c["name"] = r.name;
         c["iterations"] = r.iterations;
@@ -74,8 +75,16 @@ void add_static_command(CLI::App& root) {
         }
         c["probes"] = nlohmann::json::array();
         for (const auto& p : m.probes) {
-          const Eigen::Vector3d u = r.displacement.row(p.node).transpose();
-          c["probes"].push_back({{"name", p.name}, {"u", {u.x(), u.y(), u.z()}}});
+          const Eigen::Vector3d u = p.displacement(r.displacement);
+          c["probes"].push_back({{"name", p.name},
+                                 {"u", {u.x(), u.y(), u.z()}},
+                                 {"snapped", p.snapped},
+                                 {"snap_distance_m", p.snap_distance}});
+        }
+        // Where each point force acted: spread over its element (consistent loads) or snapped on request.
+        c["point_forces"] = nlohmann::json::array();
+        for (const auto& f : loads[i].point_force_locations) {
+          c["point_forces"].push_back({{"snapped", f.snapped}, {"snap_distance_m", f.snap_distance}});
         }
         out["cases"].push_back(c);
       }
@@ -91,9 +100,17 @@ void add_static_command(CLI::App& root) {
                 << (r.at_floor ? " (at the double-precision floor)" : "") << "\n";
       std::cout << "  probe                      ux [um]        uy [um]        uz [um]\n";
       for (const auto& p : m.probes) {
-        const Eigen::Vector3d u = r.displacement.row(p.node).transpose() * 1e6;
+        const Eigen::Vector3d u = p.displacement(r.displacement) * 1e6;
         std::cout << "  " << std::left << std::setw(20) << p.name << std::right << std::fixed << std::setprecision(4)
                   << std::setw(15) << u.x() << std::setw(15) << u.y() << std::setw(15) << u.z() << "\n";
+      }
+    }
+    for (const auto& p : m.probes) {
+      if (p.snap_distance > 0) {
+        std::cout << "\nprobe " << p.name
+                  << (p.snapped ? ": snapped to node " + m.nodes[p.node].label : ": outside the mesh, read on its nearest element")
+                  << ", " << std::scientific << std::setprecision(3) << p.snap_distance
+                  << " m from the requested point\n";
       }
     }
     std::cout << std::fixed << std::setprecision(3) << "\ntiming: setup " << setup << " s, stiffness and factorisation "

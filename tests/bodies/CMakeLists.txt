@@ -8,9 +8,11 @@ rtb_test(elements_validation LABEL validation
   SOURCES plate_validation_test.cpp shell_test_assembler.cpp
   LIBS rtb_elements)
 # Truth plant (Simbody): textbook validation and the plant's own mechanics.
-rtb_test(plant_validation_tests LABEL validation SOURCES plant_validation_test.cpp LIBS rtb_bodies)
+rtb_test(plant_validation_tests LABEL validation SOURCES plant_validation_test.cpp off_centre_point_load_test.cpp
+  LIBS rtb_bodies)
 # The shared validation pass: each bad input refused with its key path (no Simbody plant is built).
-rtb_test(structure_checks_tests LABEL unit SOURCES structure_checks_test.cpp LIBS rtb_bodies)
+rtb_test(structure_checks_tests LABEL unit SOURCES structure_checks_test.cpp plate_point_interpolation_test.cpp
+  LIBS rtb_bodies)
 rtb_test(truth_plant_tests LABEL unit SOURCES truth_plant_test.cpp mount_and_bias_test.cpp LIBS rtb_bodies)
 # Modal analysis (Spectra shift-invert): small-structure mechanics and classification (unit), textbook plate
 # and beam frequencies (validation).
