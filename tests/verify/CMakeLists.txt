@@ -154,6 +154,16 @@ if(TARGET rtb)
   rtb_bad_description(MemberElementsTooLarge "truss.members\\[0\\].elements \\(1000000\\)" truss members 0 elements 1000000)
   rtb_verify_cli_test(MaxDofOptionLowersTheLimit 2 "rtb: error: .*above the limit of 1000 \\(max_dof\\)"
                       static --max-dof 1000)
+  # Probes between nodes are interpolated; snapping only on request, with its distance in the JSON.
+  file(READ ${PROJECT_SOURCE_DIR}/examples/validation/ss_plate_point.json point_json)
+  string(JSON snapped_doc SET "${point_json}" probes 0 "{\"name\": \"p\", \"plate\": \"square\", \"at_m\": [0.3, 0.7], \"snap\": true}")
+  file(WRITE ${cli_tmp}/snapped_probe.json "${snapped_doc}")
+  rtb_verify_cli_test(StaticReportsSnapDistance 0 "\"snap_distance_m\": 0\\.017[0-9]*,[^}]*\"snapped\": true"
+                      static --json --config ${cli_tmp}/snapped_probe.json)
+  string(JSON beam_snap_doc SET "${point_json}" probes 0 "{\"name\": \"p\", \"truss_node\": \"t\", \"snap\": true}")
+  file(WRITE ${cli_tmp}/beam_snap.json "${beam_snap_doc}")
+  rtb_verify_cli_test(SnapNeedsAPlatePoint 2 "probes\\[0\\].snap: only a plate point"
+                      config --check ${cli_tmp}/beam_snap.json)
   rtb_verify_cli_test(CheckDefaultPasses 0 "description is valid" config --check ${PROJECT_SOURCE_DIR}/core/default_antenna.json)
   # One real snapshot (builds the default antenna's plant: a validation-label test, not run under the sanitizers).
   add_test(NAME VerifyCli.RenderThermalPlatePng
