@@ -160,7 +160,8 @@ if(TARGET rtb)
   file(WRITE ${cli_tmp}/snapped_probe.json "${snapped_doc}")
   rtb_verify_cli_test(StaticReportsSnapDistance 0 "\"snap_distance_m\": 0\\.017[0-9]*,[^}]*\"snapped\": true"
                       static --json --config ${cli_tmp}/snapped_probe.json)
-  string(JSON beam_snap_doc SET "${point_json}" probes 0 "{\"name\": \"p\", \"truss_node\": \"t\", \"snap\": true}")
+  file(READ ${PROJECT_SOURCE_DIR}/examples/validation/cantilever_beam.json beam_json)
+  string(JSON beam_snap_doc SET "${beam_json}" probes 0 snap true)
   file(WRITE ${cli_tmp}/beam_snap.json "${beam_snap_doc}")
   rtb_verify_cli_test(SnapNeedsAPlatePoint 2 "probes\\[0\\].snap: only a plate point"
                       config --check ${cli_tmp}/beam_snap.json)
