@@ -19,6 +19,7 @@ add_library(rtb_bodies
   structure_model.cpp
   calculix_equivalent.cpp
   calculix_deck.cpp
+  plate_point_interpolation.cpp
   structure_checks.cpp
   truth_plant.cpp
   static_solver.cpp

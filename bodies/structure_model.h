@@ -22,9 +22,21 @@ struct ModelNode {
   Fixity fix;
   double mass = 0;            // lumped [kg]
   double rotary_inertia = 0;  // lumped, about every axis through the node [kg m^2]
+  // Shell nodes: the fictitious drilling rotation (about each shell's normal) carries the inertia of the drilling
+  // penalty at kDrillingFrequencyHz in place of the section's rotary inertia. The node's inertia tensor is
+  // rotary_inertia I + drilling_inertia_correction (global axes; negative semi-definite, zero off the shells).
+  Eigen::Matrix3d drilling_inertia_correction = Eigen::Matrix3d::Zero();
   int owner = -1;             // plate index (Plate), beam index (Beam), -1 for truss nodes
   std::string label;          // "lower_left[12,3]", truss node name, "beam[4]"
 };
+
+// Uncoupled frequency of a shell node's drilling rotation, sqrt(k_d / j_d) / (2 pi), with k_d the element's drilling
+// penalty per unit area and j_d the drilling inertia per unit area (structure_model.cpp): far above every
+// frequency of interest (the antenna's and the validation plates' classified modes lie below 5 kHz), so that the
+// fictitious rotation adds no spurious mode there, and below the stiffness scale max K_ii / M_ii of the
+// modal analysis (1e10 to 4e11 rad^2/s^2 against (2 pi 20 kHz)^2 = 1.6e10) so that its shift and rigid-body
+// threshold stay as documented (docs/modes.md).
+constexpr double kDrillingFrequencyHz = 2.0e4;
 
 struct ModelShell {
   std::array<int, 4> nodes{};
@@ -57,10 +69,21 @@ struct ModelMount {
   double snap_distance = 0;
 };
 
+// A probe reads sum_i weights_i u(nodes_i): the element's shape functions at a plate point
+// (bodies/plate_point_interpolation.h), or one node (a truss node, a beam end, a snapped plate point).
 struct ModelProbe {
   std::string name;
-  int node = 0;
-  double snap_distance = 0;
+  int node = 0;               // the nearest node (the one used when snapped)
+  double snap_distance = 0;   // [m] from the requested point to the point used (0 when interpolated inside)
+  bool snapped = false;
+  std::vector<int> nodes;
+  std::vector<double> weights;
+  // The probe's displacement from the node displacements (rows: model nodes) [m].
+  Eigen::Vector3d displacement(const Eigen::MatrixX3d& node_u) const {
+    Eigen::Vector3d u = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < nodes.size(); ++i) u += weights[i] * node_u.row(nodes[i]).transpose();
+    return u;
+  }
 };
 
 struct NodalLoad {
@@ -77,6 +100,13 @@ struct ModelLoadCase {
   Eigen::VectorXd node_dT_mean;       // mean temperature rise at each node [K] (plate nodes)
   Eigen::VectorXd node_dT_diff;       // top minus bottom face at each node [K] (plate nodes)
   Eigen::VectorXd beam_dT;            // per beam element [K]
+  // One per point force of the case: a plate point's force is spread over its element's nodes by the shape
+  // functions unless snapped (on request) to the nearest node; the distance to the point used [m].
+  struct PointForceLocation {
+    bool snapped = false;
+    double snap_distance = 0;
+  };
+  std::vector<PointForceLocation> point_force_locations;
 };
 
 struct StructureModel {
