@@ -30,7 +30,7 @@ find_package(PkgConfig REQUIRED)
 enable_testing()
 
 # One library per part; a part is built when its folder has a CMakeLists.txt.
-foreach(part core lqr thermal bodies reflector render verify)
+foreach(part core lqr thermal bodies reflector render rf verify)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -9,7 +9,7 @@ packages=(
   libslicot-dev liblapack-dev libblas-dev gfortran
   nlohmann-json3-dev libcli11-dev libfmt-dev
   libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core libgif-dev
-  libplplot-dev plplot-driver-cairo
+  libplplot-dev plplot-driver-cairo libfftw3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang
 )

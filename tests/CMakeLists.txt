@@ -34,7 +34,7 @@ function(rtb_cli_test name label rc regex forbid)
   set_tests_properties(${name} PROPERTIES LABELS ${label})
 endfunction()
 
-foreach(part core lqr thermal bodies reflector render verify)
+foreach(part core lqr thermal bodies reflector render rf verify)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

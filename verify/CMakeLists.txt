@@ -49,10 +49,11 @@ add_library(rtb_verify
   surface_error_json.cpp
   paper_calibration.cpp
   report_calibration.cpp
+  pattern_from_plant.cpp
   ${RTB_PAPER_CPP}
 )
 target_include_directories(rtb_verify PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rtb_verify PUBLIC rtb_thermal_load rtb_bodies rtb_reflector rtb_lqr rtb_render rtb_core)
+target_link_libraries(rtb_verify PUBLIC rtb_thermal_load rtb_bodies rtb_reflector rtb_lqr rtb_render rtb_rf rtb_core)
 rtb_warnings(rtb_verify)
 
 add_executable(rtb
@@ -68,6 +69,7 @@ add_executable(rtb
   cli_calibrate.cpp
   cli_adjust.cpp
   cli_render.cpp
+  cli_pattern.cpp
 )
 target_link_libraries(rtb PRIVATE rtb_verify rtb_thermal_load rtb_bodies rtb_lqr rtb_core CLI11::CLI11)
 rtb_warnings(rtb)

@@ -1,0 +1,110 @@
+// The truth plant's deformed surface as the input of the far-field pattern (verify/pattern_from_plant.h).
+#include "verify/pattern_from_plant.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "bodies/plate_mesher.h"
+#include "core/error.h"
+#include "verify/surface_error.h"
+
+namespace rtb {
+
+rf::ReflectorSurface plant_reflector_surface(const StructureModel& model, const Eigen::MatrixX3d& displacement,
+                                             double frequency_hz, double edge_taper_db, int subdivisions) {
+  if (!model.spec.surface.focal_length)
+    throw ConfigError("rtb pattern: the description's surface is flat; the pattern needs \"surface\": "
+                      "{\"type\": \"paraboloid\", \"focal_length_m\": F}");
+  if (subdivisions < 1)
+    throw ConfigError(fmt::format("rtb pattern: --subdivisions {} must be >= 1", subdivisions));
+  const int s = subdivisions;
+  std::vector<Eigen::Vector3d> pos;
+  std::vector<double> dn, area;
+  double radius = 0;
+  for (std::size_t p = 0; p < model.plate_meshes.size(); ++p) {
+    const auto& mesh = model.plate_meshes[p];
+    const auto& ids = model.plate_nodes[p];
+    Eigen::VectorXd w(mesh.nodes.rows());
+    for (Eigen::Index i = 0; i < w.size(); ++i) {
+      w[i] = normal_displacement(model, displacement, ids[std::size_t(i)]);
+      radius = std::max(radius, mesh.nodes.row(i).head<2>().norm());
+    }
+    for (Eigen::Index c = 0; c < mesh.quads.rows(); ++c) {
+      const Eigen::Vector4i q = mesh.quads.row(c).transpose();
+      // Bilinear map of the parameter square (xi, eta) in [0, 1]^2 onto the cell's corners 0-1-2-3.
+      auto weights = [](double xi, double eta) {
+        return Eigen::Vector4d((1 - xi) * (1 - eta), xi * (1 - eta), xi * eta, (1 - xi) * eta);
+      };
+      auto on_surface = [&](double xi, double eta) -> Eigen::Vector3d {
+        const Eigen::Vector4d b = weights(xi, eta);
+        Eigen::Vector2d v = Eigen::Vector2d::Zero();
+        for (int k = 0; k < 4; ++k) v += b[k] * mesh.nodes.row(q[k]).head<2>().transpose();
+        return {v.x(), v.y(), model.spec.surface.z(v.x(), v.y())};
+      };
+      auto normal_at = [&](double xi, double eta) {
+        const Eigen::Vector4d b = weights(xi, eta);
+        return b[0] * w[q[0]] + b[1] * w[q[1]] + b[2] * w[q[2]] + b[3] * w[q[3]];
+      };
+      for (int i = 0; i < s; ++i)
+        for (int j = 0; j < s; ++j) {
+          const double a0 = double(i) / s, a1 = double(i + 1) / s, b0 = double(j) / s, b1 = double(j + 1) / s;
+          const Eigen::Vector3d p0 = on_surface(a0, b0), p1 = on_surface(a1, b0), p2 = on_surface(a1, b1),
+                                p3 = on_surface(a0, b1);
+          const double cell = 0.5 * (p2 - p0).cross(p3 - p1).norm();
+          if (!(cell > 0)) continue;  // a degenerate corner of a triangle
+          pos.push_back(on_surface(0.5 * (a0 + a1), 0.5 * (b0 + b1)));
+          dn.push_back(normal_at(0.5 * (a0 + a1), 0.5 * (b0 + b1)));
+          area.push_back(cell);
+        }
+    }
+  }
+  if (pos.empty()) throw ConfigError("rtb pattern: the description has no plates to radiate");
+  rf::ReflectorSurface r;
+  r.position.resize(Eigen::Index(pos.size()), 3);
+  for (std::size_t i = 0; i < pos.size(); ++i) r.position.row(Eigen::Index(i)) = pos[i].transpose();
+  r.normal_displacement = Eigen::Map<Eigen::VectorXd>(dn.data(), Eigen::Index(dn.size()));
+  r.area = Eigen::Map<Eigen::VectorXd>(area.data(), Eigen::Index(area.size()));
+  r.focal_length = *model.spec.surface.focal_length;
+  r.aperture_diameter = 2.0 * radius;
+  r.frequency = frequency_hz;
+  r.edge_taper_db = edge_taper_db;
+  return r;
+}
+
+PatternAtFrequency pattern_at_frequency(const StructureModel& model, const Eigen::MatrixX3d& displacement,
+                                        double frequency_hz, double edge_taper_db, int subdivisions) {
+  const auto surface = plant_reflector_surface(model, displacement, frequency_hz, edge_taper_db, subdivisions);
+  const auto ap = rf::reflector_aperture(surface);
+  PatternAtFrequency out;
+  out.frequency_hz = frequency_hz;
+  out.feed_q = ap.feed_q;
+  out.spillover_efficiency = ap.spillover_efficiency;
+  out.ideal_directivity_dbi = 10.0 * std::log10(ap.ideal_gain);
+  const double bw = ap.field.wavelength / surface.aperture_diameter;
+  out.pattern = rf::compare_with_ideal(ap.field, bw);
+  out.aperture_efficiency = out.pattern.ideal.peak_gain / ap.ideal_gain;
+  const auto ideal = rf::ideal_aperture(ap.field);
+  const Eigen::Vector2d c = out.pattern.ideal.peak_uv;
+  const int n = 321;
+  for (int axis = 0; axis < 2; ++axis) {
+    PatternCut cut;
+    cut.name = axis == 0 ? "E-plane (u)" : "H-plane (v)";
+    cut.angle_deg.resize(n);
+    cut.ideal_db.resize(n);
+    cut.deformed_db.resize(n);
+    for (int k = 0; k < n; ++k) {
+      const double t = (-4.0 + 8.0 * k / (n - 1)) * bw;
+      const Eigen::Vector2d uv = c + (axis == 0 ? Eigen::Vector2d(t, 0) : Eigen::Vector2d(0, t));
+      cut.angle_deg[k] = std::asin(t) * 180.0 / M_PI;
+      const double g0 = out.pattern.ideal.peak_gain;
+      // Floor at -80 dB: an exact null of the ideal pattern has no logarithm.
+      cut.ideal_db[k] = 10.0 * std::log10(std::max(rf::gain_at(ideal, uv.x(), uv.y()) / g0, 1e-8));
+      cut.deformed_db[k] = 10.0 * std::log10(std::max(rf::gain_at(ap.field, uv.x(), uv.y()) / g0, 1e-8));
+    }
+    out.cuts.push_back(std::move(cut));
+  }
+  return out;
+}
+
+}  // namespace rtb

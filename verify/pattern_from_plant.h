@@ -1,0 +1,55 @@
+// The truth plant's deformed surface as the input of the far-field pattern (rf/, docs/pattern.md): every plate
+// quadrilateral of the model is divided into s x s sub-cells in its parameter square; each sub-cell radiates from
+// its centre, placed on the design paraboloid at the bilinear interpolation of the cell's corners, with the
+// bilinear interpolation of the corners' normal displacements (verify/surface_error.h normal_displacement,
+// towards the focus) and the vector area of its four mapped corners. The midpoint rule on the sub-cells is
+// second order in their size: at 183 GHz and s = 4 a sub-cell of the default mesh spans ~0.04 m, and the phase
+// k u h across it within 6 beamwidths is below 6 x 2 pi h / D ~ 0.3 rad. The gaps between plates carry no
+// field. The aperture is centred on the paraboloid's axis with the diameter of the farthest plate node
+// (the default antenna: 5 m); figures at each frequency for the deformed and the ideal surface
+// (rf/pattern_figures.h) and the E- and H-plane cuts for plotting.
+#pragma once
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "bodies/structure_model.h"
+#include "rf/pattern_figures.h"
+#include "rf/reflector_aperture.h"
+
+namespace rtb {
+
+// The default frequencies: the sounding bands of a geostationary microwave sounder, the 50-60 GHz oxygen band
+// (its centre, 54 GHz), the 118.75 GHz oxygen line and the 183.31 GHz water-vapour line (line centres from
+// ITU-R Recommendation P.676, "Attenuation by atmospheric gases and related effects").
+inline const std::vector<double> kSounderFrequenciesGhz{54.0, 118.75, 183.31};
+
+// Default edge illumination [dB] of the feed: -12 dB, the usual design point near maximum aperture efficiency
+// of a cos^q-fed paraboloid (Stutzman and Thiele, "Antenna Theory and Design", 3rd ed., 2012, Sec. 7.5).
+inline constexpr double kDefaultEdgeTaperDb = -12.0;
+
+// The reflector surface of the model displaced by `displacement` (per model node, StaticResult::displacement).
+// Throws ConfigError when the description's surface is flat (no focal length) or `subdivisions` < 1.
+rf::ReflectorSurface plant_reflector_surface(const StructureModel& model, const Eigen::MatrixX3d& displacement,
+                                             double frequency_hz, double edge_taper_db, int subdivisions = 4);
+
+struct PatternCut {
+  std::string name;                  // "E-plane (u)" / "H-plane (v)"
+  Eigen::VectorXd angle_deg;         // offset from the ideal peak [deg]
+  Eigen::VectorXd ideal_db, deformed_db;  // gain relative to the ideal peak [dB]
+};
+
+struct PatternAtFrequency {
+  double frequency_hz = 0;
+  double feed_q = 0, spillover_efficiency = 0;
+  double ideal_directivity_dbi = 0;  // 4 pi A / lambda^2 of the uniform aperture
+  double aperture_efficiency = 0;    // ideal peak gain / that
+  rf::PatternComparison pattern;     // deformed against the ideal surface
+  std::vector<PatternCut> cuts;      // u and v cuts through the ideal peak, +-4 lambda / D
+};
+
+// Figures and cuts of the deformed surface at one frequency [Hz].
+PatternAtFrequency pattern_at_frequency(const StructureModel& model, const Eigen::MatrixX3d& displacement,
+                                        double frequency_hz, double edge_taper_db, int subdivisions = 4);
+
+}  // namespace rtb
