@@ -3,3 +3,21 @@
 rtb_test(rf_tests LABEL unit
   SOURCES circular_aperture_test.cpp beam_steering_test.cpp ruze_statistics_test.cpp reflector_feed_test.cpp
   LIBS rtb_rf)
+
+# `rtb pattern` on the command line: the JSON keys of docs/pattern.md on the equinox case (one truth-plant solve,
+# ~15 s: validation label), no NaN (nlohmann writes a non-finite number as null), and bad options as exit 2.
+if(TARGET rtb)
+  rtb_cli_test(PatternCli.EquinoxJson validation 0
+    "\"first_sidelobe_db\": -.*\"frequency_ghz\": 183.31,.*\"gain_loss_db\": .*\"hpbw_deg\": .*\"peak_gain_dbi\": .*\"pointing_error_deg\": \\["
+    null pattern --frequency-ghz 183.31 --json)
+  rtb_cli_test(PatternCli.ZeroFrequencyIsExit2 unit 2 "--frequency-ghz 0: a frequency must be a finite number > 0" ""
+    pattern --frequency-ghz 0)
+  rtb_cli_test(PatternCli.PositiveTaperIsExit2 unit 2 "--edge-taper-db 3: the edge illumination must be < 0 dB" ""
+    pattern --edge-taper-db 3)
+  rtb_cli_test(PatternCli.TaperWeakerThanSpreadingIsExit2 validation 2
+    "edge_taper_db -0.5: the spherical spreading loss alone tapers the rim by" "" pattern --edge-taper-db -0.5)
+  rtb_cli_test(PatternCli.BadSubdivisionsIsExit2 unit 2 "--subdivisions 0: expected 1 .. 32" "" pattern --subdivisions 0)
+  rtb_cli_test(PatternCli.BadHourIsExit2 unit 2 "hour" "" pattern --hour 25)
+  rtb_cli_test(PatternCli.FlatDescriptionIsExit2 unit 2 "surface is flat" ""
+    pattern --config ${PROJECT_SOURCE_DIR}/examples/validation/ss_plate_uniform.json)
+endif()

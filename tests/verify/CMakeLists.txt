@@ -219,3 +219,6 @@ endif()
 # Surface error as antenna engineers define it: tributary areas, best-fit rigid body of a plate and of the whole
 # antenna, best-fit paraboloid, the adjustment's best-fit target (prescribed fields on small structures, no solver).
 rtb_test(surface_error_tests LABEL unit SOURCES surface_error_test.cpp LIBS rtb_verify)
+
+# The truth plant's surface as the pattern's input (verify/pattern_from_plant.h): interpolation and areas.
+rtb_test(pattern_from_plant_tests LABEL unit SOURCES pattern_from_plant_test.cpp LIBS rtb_verify)
