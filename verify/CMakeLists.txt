@@ -50,6 +50,7 @@ add_library(rtb_verify
   paper_calibration.cpp
   report_calibration.cpp
   pattern_from_plant.cpp
+  report_pattern.cpp
   ${RTB_PAPER_CPP}
 )
 target_include_directories(rtb_verify PUBLIC ${PROJECT_SOURCE_DIR})

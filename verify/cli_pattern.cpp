@@ -14,7 +14,6 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/spec_json.h"
-#include "render/line_plot.h"
 #include "thermal/season.h"
 #include "thermal/thermal_case.h"
 #include "verify/cli_commands.h"
@@ -22,47 +21,6 @@
 #include "verify/thermal_load.h"
 
 namespace rtb::cli {
-namespace {
-
-nlohmann::json pattern_json(const PatternAtFrequency& p) {
-  const auto& d = p.pattern.deformed;
-  const auto& i = p.pattern.ideal;
-  auto figures = [](const rf::PatternFigures& f) {
-    return nlohmann::json{{"peak_gain_dbi", f.peak_gain_dbi},
-                          {"peak_uv", {f.peak_uv.x(), f.peak_uv.y()}},
-                          {"hpbw_deg", {f.hpbw_u_deg, f.hpbw_v_deg}},
-                          {"first_sidelobe_db", f.sidelobe_found ? nlohmann::json(f.first_sidelobe_db)
-                                                                 : nlohmann::json(nullptr)}};
-  };
-  return {{"frequency_ghz", p.frequency_hz * 1e-9},
-          {"peak_gain_dbi", d.peak_gain_dbi},
-          {"gain_loss_db", p.pattern.gain_loss_db},
-          {"hpbw_deg", 0.5 * (d.hpbw_u_deg + d.hpbw_v_deg)},
-          {"hpbw_e_h_deg", {d.hpbw_u_deg, d.hpbw_v_deg}},
-          {"first_sidelobe_db", d.sidelobe_found ? nlohmann::json(d.first_sidelobe_db) : nlohmann::json(nullptr)},
-          {"pointing_error_deg", {p.pattern.pointing_error_deg.x(), p.pattern.pointing_error_deg.y()}},
-          {"feed_q", p.feed_q},
-          {"spillover_efficiency", p.spillover_efficiency},
-          {"aperture_efficiency", p.aperture_efficiency},
-          {"uniform_directivity_dbi", p.ideal_directivity_dbi},
-          {"ideal", figures(i)}};
-}
-
-void write_cuts(const std::filesystem::path& file, const PatternAtFrequency& p, const std::string& state) {
-  render::LinePlotSpec plot;
-  plot.title = fmt::format("{:.6g} GHz, {}: gain loss {:.3g} dB", p.frequency_hz * 1e-9, state,
-                           p.pattern.gain_loss_db);
-  plot.x_label = "Angle from the ideal beam [mdeg]";
-  plot.y_label = "Gain relative to the ideal peak [dB]";
-  for (const auto& c : p.cuts) {
-    const Eigen::VectorXd mdeg = c.angle_deg * 1e3;
-    plot.series.push_back({c.name + ", ideal surface", mdeg, c.ideal_db.cwiseMax(-60.0), false});
-    plot.series.push_back({c.name + ", deformed", mdeg, c.deformed_db.cwiseMax(-60.0), false});
-  }
-  render::write_line_plot(file, plot);
-}
-
-}  // namespace
 
 void add_pattern_command(CLI::App& root) {
   auto* cmd = root.add_subcommand(
@@ -118,7 +76,7 @@ void add_pattern_command(CLI::App& root) {
       patterns.push_back(pattern_at_frequency(m, result.displacement, f * 1e9, opt->edge_taper_db, opt->subdivisions));
       if (!opt->out.empty()) {
         const auto file = std::filesystem::path(opt->out) / fmt::format("pattern_cuts_{:.6g}GHz.png", f);
-        write_cuts(file, patterns.back(), state);
+        write_pattern_cuts(file, patterns.back(), state);
         std::cerr << "rtb pattern: wrote " << file.string() << "\n";
       }
     }

@@ -43,7 +43,7 @@ void build_report(const StructureSpec& spec, const std::filesystem::path& dir, c
   rep.json["dof"] = plant.dof();
   Report::progress("factorising the tangent stiffness");
   StaticSolver solver(plant);
-  ReportContext ctx{spec, plant, solver, renderer.get(), std::nullopt, std::nullopt};
+  ReportContext ctx{spec, plant, solver, renderer.get(), std::nullopt, std::nullopt, {}};
 
   structure_section(rep, ctx);
   if (!spec.plates.empty() && !plant.model().actuators.empty()) calibration_section(rep, ctx, options.compared_plate);
@@ -57,6 +57,7 @@ void build_report(const StructureSpec& spec, const std::filesystem::path& dir, c
   controllers_section(rep, ctx);
   // Shape adjustment (docs/adjustment.md) from the equinox thermal deformation, with every controller and model.
   if (!spec.plates.empty() && !plant.model().actuators.empty()) adjustment_section(rep, ctx);
+  pattern_section(rep, ctx);  // the far-field pattern before and after adjustment (docs/pattern.md)
   if (spec.deployment) deployment_section(rep, ctx);
 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

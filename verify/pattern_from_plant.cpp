@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "bodies/plate_mesher.h"
+#include "render/line_plot.h"
 #include "core/error.h"
 #include "verify/surface_error.h"
 
@@ -13,6 +14,18 @@ namespace rtb {
 
 rf::ReflectorSurface plant_reflector_surface(const StructureModel& model, const Eigen::MatrixX3d& displacement,
                                              double frequency_hz, double edge_taper_db, int subdivisions) {
+  Eigen::VectorXd normal = Eigen::VectorXd::Zero(Eigen::Index(model.nodes.size()));
+  for (const auto& ids : model.plate_nodes)
+    for (int id : ids) normal[id] = normal_displacement(model, displacement, id);
+  return plant_reflector_surface_from_normals(model, normal, frequency_hz, edge_taper_db, subdivisions);
+}
+
+rf::ReflectorSurface plant_reflector_surface_from_normals(const StructureModel& model, const Eigen::VectorXd& normal,
+                                                          double frequency_hz, double edge_taper_db,
+                                                          int subdivisions) {
+  if (normal.size() != Eigen::Index(model.nodes.size()))
+    throw InternalError(fmt::format("plant_reflector_surface: {} normal displacements for {} model nodes",
+                                    normal.size(), model.nodes.size()));
   if (!model.spec.surface.focal_length)
     throw ConfigError("rtb pattern: the description's surface is flat; the pattern needs \"surface\": "
                       "{\"type\": \"paraboloid\", \"focal_length_m\": F}");
@@ -27,7 +40,7 @@ rf::ReflectorSurface plant_reflector_surface(const StructureModel& model, const 
     const auto& ids = model.plate_nodes[p];
     Eigen::VectorXd w(mesh.nodes.rows());
     for (Eigen::Index i = 0; i < w.size(); ++i) {
-      w[i] = normal_displacement(model, displacement, ids[std::size_t(i)]);
+      w[i] = normal[ids[std::size_t(i)]];
       radius = std::max(radius, mesh.nodes.row(i).head<2>().norm());
     }
     for (Eigen::Index c = 0; c < mesh.quads.rows(); ++c) {
@@ -72,9 +85,10 @@ rf::ReflectorSurface plant_reflector_surface(const StructureModel& model, const 
   return r;
 }
 
-PatternAtFrequency pattern_at_frequency(const StructureModel& model, const Eigen::MatrixX3d& displacement,
-                                        double frequency_hz, double edge_taper_db, int subdivisions) {
-  const auto surface = plant_reflector_surface(model, displacement, frequency_hz, edge_taper_db, subdivisions);
+namespace {
+
+PatternAtFrequency pattern_of(const rf::ReflectorSurface& surface) {
+  const double frequency_hz = surface.frequency;
   const auto ap = rf::reflector_aperture(surface);
   PatternAtFrequency out;
   out.frequency_hz = frequency_hz;
@@ -105,6 +119,56 @@ PatternAtFrequency pattern_at_frequency(const StructureModel& model, const Eigen
     out.cuts.push_back(std::move(cut));
   }
   return out;
+}
+
+}  // namespace
+
+PatternAtFrequency pattern_at_frequency(const StructureModel& model, const Eigen::MatrixX3d& displacement,
+                                        double frequency_hz, double edge_taper_db, int subdivisions) {
+  return pattern_of(plant_reflector_surface(model, displacement, frequency_hz, edge_taper_db, subdivisions));
+}
+
+PatternAtFrequency pattern_at_frequency_from_normals(const StructureModel& model, const Eigen::VectorXd& normal,
+                                                     double frequency_hz, double edge_taper_db, int subdivisions) {
+  return pattern_of(plant_reflector_surface_from_normals(model, normal, frequency_hz, edge_taper_db, subdivisions));
+}
+
+nlohmann::json pattern_json(const PatternAtFrequency& p) {
+  const auto& d = p.pattern.deformed;
+  const auto& i = p.pattern.ideal;
+  auto figures = [](const rf::PatternFigures& f) {
+    return nlohmann::json{{"peak_gain_dbi", f.peak_gain_dbi},
+                          {"peak_uv", {f.peak_uv.x(), f.peak_uv.y()}},
+                          {"hpbw_deg", {f.hpbw_u_deg, f.hpbw_v_deg}},
+                          {"first_sidelobe_db", f.sidelobe_found ? nlohmann::json(f.first_sidelobe_db)
+                                                                 : nlohmann::json(nullptr)}};
+  };
+  return {{"frequency_ghz", p.frequency_hz * 1e-9},
+          {"peak_gain_dbi", d.peak_gain_dbi},
+          {"gain_loss_db", p.pattern.gain_loss_db},
+          {"hpbw_deg", 0.5 * (d.hpbw_u_deg + d.hpbw_v_deg)},
+          {"hpbw_e_h_deg", {d.hpbw_u_deg, d.hpbw_v_deg}},
+          {"first_sidelobe_db", d.sidelobe_found ? nlohmann::json(d.first_sidelobe_db) : nlohmann::json(nullptr)},
+          {"pointing_error_deg", {p.pattern.pointing_error_deg.x(), p.pattern.pointing_error_deg.y()}},
+          {"feed_q", p.feed_q},
+          {"spillover_efficiency", p.spillover_efficiency},
+          {"aperture_efficiency", p.aperture_efficiency},
+          {"uniform_directivity_dbi", p.ideal_directivity_dbi},
+          {"ideal", figures(i)}};
+}
+
+void write_pattern_cuts(const std::filesystem::path& file, const PatternAtFrequency& p, const std::string& state) {
+  render::LinePlotSpec plot;
+  plot.title = fmt::format("{:.6g} GHz, {}: gain loss {:.3g} dB", p.frequency_hz * 1e-9, state,
+                           p.pattern.gain_loss_db);
+  plot.x_label = "Angle from the ideal beam [mdeg]";
+  plot.y_label = "Gain relative to the ideal peak [dB]";
+  for (const auto& c : p.cuts) {
+    const Eigen::VectorXd mdeg = c.angle_deg * 1e3;
+    plot.series.push_back({c.name + ", ideal surface", mdeg, c.ideal_db.cwiseMax(-60.0), false});
+    plot.series.push_back({c.name + ", deformed", mdeg, c.deformed_db.cwiseMax(-60.0), false});
+  }
+  render::write_line_plot(file, plot);
 }
 
 }  // namespace rtb

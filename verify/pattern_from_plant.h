@@ -10,6 +10,8 @@
 // (rf/pattern_figures.h) and the E- and H-plane cuts for plotting.
 #pragma once
 #include <Eigen/Core>
+#include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -32,6 +34,12 @@ inline constexpr double kDefaultEdgeTaperDb = -12.0;
 // Throws ConfigError when the description's surface is flat (no focal length) or `subdivisions` < 1.
 rf::ReflectorSurface plant_reflector_surface(const StructureModel& model, const Eigen::MatrixX3d& displacement,
                                              double frequency_hz, double edge_taper_db, int subdivisions = 4);
+// The same from the normal displacement of every model node [m] (only plate nodes are read), e.g. an adjustment
+// step's panel measurement scattered onto the model's nodes. InternalError for a size that differs from the
+// model's node count.
+rf::ReflectorSurface plant_reflector_surface_from_normals(const StructureModel& model, const Eigen::VectorXd& normal,
+                                                          double frequency_hz, double edge_taper_db,
+                                                          int subdivisions = 4);
 
 struct PatternCut {
   std::string name;                  // "E-plane (u)" / "H-plane (v)"
@@ -51,5 +59,17 @@ struct PatternAtFrequency {
 // Figures and cuts of the deformed surface at one frequency [Hz].
 PatternAtFrequency pattern_at_frequency(const StructureModel& model, const Eigen::MatrixX3d& displacement,
                                         double frequency_hz, double edge_taper_db, int subdivisions = 4);
+// The same from the normal displacement of every model node (plant_reflector_surface_from_normals).
+PatternAtFrequency pattern_at_frequency_from_normals(const StructureModel& model, const Eigen::VectorXd& normal,
+                                                     double frequency_hz, double edge_taper_db, int subdivisions = 4);
+
+// The figures as JSON (docs/pattern.md): {"frequency_ghz", "peak_gain_dbi", "gain_loss_db", "hpbw_deg",
+// "hpbw_e_h_deg", "first_sidelobe_db", "pointing_error_deg": [u, v], "feed_q", "spillover_efficiency",
+// "aperture_efficiency", "uniform_directivity_dbi", "ideal": {...}}.
+nlohmann::json pattern_json(const PatternAtFrequency& pattern);
+
+// A PNG of the E- and H-plane cuts, ideal and deformed, relative to the ideal peak; `state` names the case in
+// the title.
+void write_pattern_cuts(const std::filesystem::path& file, const PatternAtFrequency& pattern, const std::string& state);
 
 }  // namespace rtb

@@ -168,6 +168,12 @@ void adjustment_section(Report& rep, ReportContext& ctx) {
     rep.file(stem + "_nodes.csv", "Figure 7 data: " + c.set + ", " + c.controller + " on the " + c.model +
                                       " model, unlimited stroke (node displacement [um] and voltage per step)");
   }
+  // The pattern before and after adjustment of the whole antenna (verify/report_pattern.cpp).
+  const auto unlimited_all = std::find_if(unlimited.begin(), unlimited.end(), [](const auto& x) {
+    return x.set == "all" && x.controller == "lqr" && x.model == "measured";
+  });
+  ctx.pattern_states = adjustment_pattern_states(
+      model, {&limited.back(), unlimited_all == unlimited.end() ? nullptr : &*unlimited_all});
   if (!renderer) return;
   const auto& fig = unlimited.front();
   if (!fig.refused) {

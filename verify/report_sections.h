@@ -4,6 +4,8 @@
 #pragma once
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "bodies/static_solver.h"
 #include "bodies/truth_plant.h"
@@ -12,6 +14,12 @@
 #include "verify/report.h"
 
 namespace rtb {
+
+// A state of the whole antenna for the pattern section: the normal displacement of every model node [m].
+struct PatternState {
+  std::string key, label;   // file-name key, caption
+  Eigen::VectorXd normal;   // per model node [m]
+};
 
 struct ReportContext {
   const StructureSpec& spec;
@@ -22,6 +30,8 @@ struct ReportContext {
   std::optional<StaticResult> thermal;
   // Filled by plate_models_section: the approximate models of the compared plate (lower_left by default).
   std::optional<PlateModels> plate_models;
+  // Filled by adjustment_section: the whole antenna before and after adjustment (pattern_section).
+  std::vector<PatternState> pattern_states;
   const StructureModel& model() const { return plant.model(); }
 };
 
@@ -44,5 +54,14 @@ void deployment_section(Report& rep, ReportContext& ctx);
 // every approximate model; Figure 7 node curves, the RMS history with the least-squares bound, and the panel before
 // and after adjustment (verify/report_adjustment.cpp).
 void adjustment_section(Report& rep, ReportContext& ctx);
+
+// The far-field pattern of ctx.pattern_states (verify/report_pattern.cpp, docs/pattern.md): the figures at the
+// sounder frequencies, and with images the cuts at the highest frequency per state.
+void pattern_section(Report& rep, ReportContext& ctx);
+struct AdjustmentCase;      // verify/adjustment_campaign.h
+// The thermal state before the first case and the state after each case (null or refused cases skipped); the
+// first case is labelled as run with the description's stacks, the others with unlimited stroke.
+std::vector<PatternState> adjustment_pattern_states(const StructureModel& model,
+                                                    const std::vector<const AdjustmentCase*>& cases);
 
 }  // namespace rtb
