@@ -222,7 +222,7 @@ if(TARGET rtb)
   # validation label; the timeout leaves room for a loaded 2-core machine running the other tests beside it).
   add_test(NAME verify.VerifyCli.RunWritesTheReport
            COMMAND ${CMAKE_COMMAND} -DRTB=$<TARGET_FILE:rtb> -DOUT=${cli_tmp}/report
-                   "-DFILES=structure.png;mode_1.png;mode_2.png;thermal_equinox.png;table2_models.png;z_convergence.png;figure6.png;figure6_trajectories.csv;deployment_sheet.png;deployment.gif;deployment.pvd"
+                   "-DFILES=structure.png;mode_1.png;mode_2.png;thermal_equinox.png;table2_models.png;z_convergence.png;figure6.png;figure6_trajectories.csv;deployment_sheet.png;deployment.gif;deployment.pvd;pattern_thermal.png;pattern_adjusted_all_lqr_unlimited.png"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_main_job.cmake)
   set_tests_properties(verify.VerifyCli.RunWritesTheReport PROPERTIES LABELS validation TIMEOUT 1200)
 endif()
@@ -237,3 +237,6 @@ if(TARGET rtb)
   rtb_cli_test(ExportCli.UnknownFormatIsExit2 unit 2 "--format nastran: unknown deck format" "" export --format nastran x.inp)
   rtb_cli_test(ExportCli.UnwritablePathIsExit2 unit 2 "/no_such_dir/deck.inp" "" export --format calculix /no_such_dir/deck.inp)
 endif()
+
+# The truth plant's surface as the pattern's input (verify/surface/pattern_from_plant.h): interpolation and areas.
+rtb_test(pattern_from_plant_tests LABEL unit SOURCES pattern_from_plant_test.cpp LIBS rtb_verify)

@@ -18,5 +18,6 @@ void add_adjust_command(CLI::App& root);
 void add_render_command(CLI::App& root);   // rtb render
 void add_calibrate_command(CLI::App& root);  // rtb calibrate
 void add_export_command(CLI::App& root);     // rtb export --format calculix
+void add_pattern_command(CLI::App& root);    // rtb pattern
 
 }  // namespace rtb::verify

@@ -62,7 +62,7 @@ void build_report(const StructureSpec& spec, const std::filesystem::path& dir, c
   });
   bodies::TruthPlant& plant = *plant_ptr;
   ReportContext ctx{spec, plant, *solver_ptr, renderer.get(), std::nullopt, std::nullopt,
-                    std::make_shared<CampaignMeasurements>()};
+                    std::make_shared<CampaignMeasurements>(), {}};
 
   const bool plates = !spec.plates.empty(), actuators = !plant.model().actuators.empty();
   timed_section(rep, "structure", [&] { structure_section(rep, ctx); });
@@ -79,6 +79,8 @@ void build_report(const StructureSpec& spec, const std::filesystem::path& dir, c
   timed_section(rep, "controllers", [&] { controllers_section(rep, ctx); });
   // Shape adjustment (docs/adjustment.md) from the equinox thermal deformation, with every controller and model.
   if (plates && actuators) timed_section(rep, "adjustment", [&] { adjustment_section(rep, ctx); });
+  // The far-field pattern before and after adjustment (docs/pattern.md).
+  timed_section(rep, "pattern", [&] { pattern_section(rep, ctx); });
   if (spec.deployment) timed_section(rep, "deployment", [&] { deployment_section(rep, ctx); });
 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

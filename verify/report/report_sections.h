@@ -4,6 +4,8 @@
 #pragma once
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "bodies/static_solver.h"
 #include "bodies/truth_plant.h"
@@ -13,6 +15,12 @@
 #include "verify/report/report.h"
 
 namespace rtb::verify {
+
+// A state of the whole antenna for the pattern section: the normal displacement of every model node [m].
+struct PatternState {
+  std::string key, label;   // file-name key, caption
+  Eigen::VectorXd normal;   // per model node [m]
+};
 
 struct ReportContext {
   const StructureSpec& spec;
@@ -26,6 +34,8 @@ struct ReportContext {
   // The truth plant's measured influence and plate models, shared by every section that needs them (calibration,
   // approximate models, adjustment): measured once.
   std::shared_ptr<CampaignMeasurements> measurements = std::make_shared<CampaignMeasurements>();
+  // Filled by adjustment_section: the whole antenna before and after adjustment (pattern_section).
+  std::vector<PatternState> pattern_states;
   const bodies::StructureModel& model() const { return plant.model(); }
 };
 
@@ -48,5 +58,14 @@ void deployment_section(Report& rep, ReportContext& ctx);
 // every approximate model; Figure 7 node curves, the RMS history with the least-squares bound, and the panel before
 // and after adjustment (verify/report/report_adjustment.cpp).
 void adjustment_section(Report& rep, ReportContext& ctx);
+
+// The far-field pattern of ctx.pattern_states (verify/report/report_pattern.cpp, docs/pattern.md): the figures at the
+// sounder frequencies, and with images the cuts at the highest frequency per state.
+void pattern_section(Report& rep, ReportContext& ctx);
+struct AdjustmentCase;      // verify/adjustment/adjustment_campaign.h
+// The thermal state before the first case and the state after each case (null or refused cases skipped); the
+// first case is labelled as run with the description's stacks, the others with unlimited stroke.
+std::vector<PatternState> adjustment_pattern_states(const bodies::StructureModel& model,
+                                                    const std::vector<const AdjustmentCase*>& cases);
 
 }  // namespace rtb::verify
