@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config
   libsimbody-dev libeigen3-dev libspectra-dev libsuitesparse-dev
   libslicot-dev liblapack-dev libblas-dev gfortran
-  nlohmann-json3-dev libcli11-dev libfmt-dev
+  nlohmann-json3-dev libcli11-dev libfmt-dev librandom123-dev
   libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core libgif-dev
   libplplot-dev plplot-driver-cairo
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -71,3 +71,4 @@ add_executable(rtb
 )
 target_link_libraries(rtb PRIVATE rtb_verify rtb_thermal_load rtb_bodies rtb_lqr rtb_core CLI11::CLI11)
 rtb_warnings(rtb)
+add_subdirectory(campaigns)  # rtb_campaigns and `rtb sweep` (docs/campaigns.md)

@@ -63,6 +63,9 @@ class AdjustmentCampaign {
   Eigen::MatrixXd model_z(const AdjustmentSet& set, const std::string& model, int mode_count,
                           ActuatorLoad actuation = ActuatorLoad::Stack);
   const ModelLoadCase& base() const { return base_; }
+  // Later runs start from `base`; the measured influence and plate models already built are kept (a campaign
+  // over many thermal cases of one design measures them once, about the first base).
+  void set_base(ModelLoadCase base) { base_ = std::move(base); }
 
  private:
   TruthPlant& plant_;

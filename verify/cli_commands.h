@@ -17,5 +17,6 @@ void add_deploy_command(CLI::App& root);
 void add_adjust_command(CLI::App& root);
 void add_render_command(CLI::App& root);   // rtb render
 void add_calibrate_command(CLI::App& root);  // rtb calibrate
+void add_sweep_command(CLI::App& root);      // rtb sweep (verify/campaigns/)
 
 }  // namespace rtb::cli

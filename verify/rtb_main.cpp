@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   rtb::cli::add_adjust_command(app);
   rtb::cli::add_render_command(app);
   rtb::cli::add_calibrate_command(app);
+  rtb::cli::add_sweep_command(app);
   // --max-dof on every command that reads a description: the size limit of bodies/structure_checks.h.
   for (auto* sub : app.get_subcommands([](const CLI::App* c) { return c->get_name() != "lqr"; })) {
     sub->add_option_function<long long>(

@@ -219,3 +219,7 @@ endif()
 # Surface error as antenna engineers define it: tributary areas, best-fit rigid body of a plate and of the whole
 # antenna, best-fit paraboloid, the adjustment's best-fit target (prescribed fields on small structures, no solver).
 rtb_test(surface_error_tests LABEL unit SOURCES surface_error_test.cpp LIBS rtb_verify)
+# Campaigns (docs/campaigns.md): the campaign description, counter-based draws and task expansion (unit); the sweep's
+# byte-identical table over worker counts and restarts and the thermal superposition fast path (validation).
+rtb_test(campaign_spec_tests LABEL unit SOURCES campaign_spec_test.cpp LIBS rtb_campaigns)
+rtb_test(campaign_sweep_tests LABEL validation SOURCES campaign_sweep_test.cpp LIBS rtb_campaigns)

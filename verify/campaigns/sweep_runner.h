@@ -1,0 +1,41 @@
+// `rtb sweep` as a library function (docs/campaigns.md): expands the campaign (task_expansion.h), runs the tasks
+// not yet in the output folder's journal (sweep_journal.h) on `jobs` worker processes forked from this one (each
+// with its own truth plant per design; a design's tasks are split into contiguous pieces only when there are
+// fewer designs than workers), reports progress (tasks done, rate, estimated time left) on stderr, and writes
+// DIR/results.csv (one row per task in id order: every parameter and figure a column) and the summary plots
+// atomically. The table is a pure function of the campaign: byte-identical for any `jobs` and across restarts.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "verify/campaigns/campaign_spec.h"
+
+namespace rtb::campaigns {
+
+struct SweepOptions {
+  std::filesystem::path out;
+  int jobs = 1;
+  bool exact = false;      // full solves only (no thermal superposition)
+  bool progress = true;    // progress lines on stderr
+};
+
+struct SweepSummary {
+  long long tasks = 0;         // in the campaign
+  long long resumed = 0;       // already in the journal at the start
+  long long computed = 0;      // run by this call
+  double seconds = 0;          // wall time of this call
+  bool fast_path = false;      // the thermal superposition was used
+  std::filesystem::path table;
+  std::vector<std::filesystem::path> plots;
+};
+
+// `campaign_text`: the campaign file's text (with the base description and `exact` it identifies the sweep in the
+// journal). Throws ConfigError for bad options or a design whose description is invalid (checked before any work),
+// and the error of a failed worker (its message is on stderr) after stopping the others.
+SweepSummary run_sweep(const CampaignSpec& c, const std::string& campaign_text, const SweepOptions& options);
+
+// The CSV header line of the campaign's table.
+std::string results_header(const CampaignSpec& c);
+
+}  // namespace rtb::campaigns

@@ -1,0 +1,39 @@
+// Deterministic expansion of a campaign into tasks (docs/campaigns.md, "Tasks"): task id
+// id = ((variant D + draw) S + season) H + hour over V variants, D = max(1, draws) draws, S seasons and H hours,
+// so the tasks of one design (variant, draw) are contiguous and share one truth plant. A design's description
+// is the base with the variant's overrides and then the draw's scatter applied at their key paths; the scatter
+// is drawn from the counter-based generator (counter_draws.h) keyed by the seed with counter (design, distribution):
+// a built unit has the same scatter at every season and hour, and the numbers of a task depend on its id alone.
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "verify/campaigns/campaign_spec.h"
+
+namespace rtb::campaigns {
+
+struct CampaignTask {
+  long long id = 0;
+  int variant = 0, draw = -1;          // draw -1: the nominal design (a campaign without Monte Carlo draws)
+  int design = 0;                      // variant D + max(draw, 0)
+  std::string season;                  // parse_season key
+  double hour = 0;                     // [h]
+};
+
+long long task_count(const CampaignSpec& c);
+int design_count(const CampaignSpec& c);
+CampaignTask task_of(const CampaignSpec& c, long long id);
+
+// The drawn values of a design at the distributions' key paths, in their order (empty without draws).
+std::vector<double> design_draws(const CampaignSpec& c, int design);
+
+// The description of a design as JSON text; throws ConfigError naming the variant or draw when the overrides or
+// the drawn values make it invalid (the structure reader's message follows).
+std::string design_description(const CampaignSpec& c, int design);
+
+// The CSV header cells of the task parameters and their values for one task (numbers with 17 significant digits).
+std::vector<std::string> task_parameter_header(const CampaignSpec& c);
+std::vector<std::string> task_parameter_cells(const CampaignSpec& c, const CampaignTask& t);
+
+}  // namespace rtb::campaigns
