@@ -223,3 +223,17 @@ rtb_test(surface_error_tests LABEL unit SOURCES surface_error_test.cpp LIBS rtb_
 # byte-identical table over worker counts and restarts and the thermal superposition fast path (validation).
 rtb_test(campaign_spec_tests LABEL unit SOURCES campaign_spec_test.cpp LIBS rtb_campaigns)
 rtb_test(campaign_sweep_tests LABEL validation SOURCES campaign_sweep_test.cpp LIBS rtb_campaigns)
+# `rtb sweep` on the command line: a campaign key path that the base lacks is exit 2 naming it, a missing campaign
+# file exit 2, and a one-task sweep prints its JSON summary (tasks, computed, table).
+rtb_cli_test(SweepCli.BadOverrideIsExit2 validation 2 "axes.variants.0..overrides./beam_materials/m55j_box/wal_m" ""
+  sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/campaign_bad_override.json --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad)
+rtb_cli_test(SweepCli.MissingCampaignIsExit2 validation 2 "no_such_campaign.json" ""
+  sweep no_such_campaign.json --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_missing)
+rtb_cli_test(SweepCli.Json validation 0 "\"computed\": [01],.*\"table\": .*results.csv\",.*\"tasks\": 1" ""
+  sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/campaign_one_task.json --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_one --json)
+if(TARGET rtb)
+  add_test(NAME SweepCli.KilledAndRestartedGivesTheSameTable
+           COMMAND ${CMAKE_COMMAND} -DRTB=$<TARGET_FILE:rtb> -DCAMPAIGN=${CMAKE_CURRENT_SOURCE_DIR}/data/campaign_killed.json
+                   -DPARENT=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_sweep_killed.cmake)
+  set_tests_properties(SweepCli.KilledAndRestartedGivesTheSameTable PROPERTIES LABELS validation)
+endif()

@@ -140,7 +140,9 @@ TEST(CampaignFastPath, MatchesFullSolvesWithinTheQuadraticBound) {
     EXPECT_LE(err, 2.0 * bound) << "hour " << hours[j];
     worst_ratio = std::max(worst_ratio, err / full.norm());
   }
-  std::cout << "thermal superposition: rank " << fast.rank << " of 24 cases, largest relative error " << worst_ratio
+  std::cout << "singular values / s_1:";
+  for (Eigen::Index k = 0; k < fast.singular_values.size(); ++k) std::cout << " " << fast.singular_values(k) / fast.singular_values(0);
+  std::cout << "\nthermal superposition: rank " << fast.rank << " of 24 cases, largest relative error " << worst_ratio
             << "\n";
 }
 

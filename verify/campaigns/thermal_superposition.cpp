@@ -39,6 +39,7 @@ ThermalSuperposition superpose_thermal_cases(StaticSolver& solver, const std::ve
   int r = 0;
   while (r < s.size() && s(r) > rel_tol * s(0)) ++r;
   out.rank = r;
+  out.singular_values = s;
   const Eigen::MatrixXd U = svd.matrixU().leftCols(r);
   // Basis load k at the RMS amplitude of its component over the cases, gamma_k = s_k / sqrt(m): a pattern that
   // contributes little is solved at a small amplitude, where the plant is linear.

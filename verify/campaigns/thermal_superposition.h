@@ -23,6 +23,7 @@ struct ThermalSuperposition {
   int rank = 0;                          // basis solves used
   double rel_tol = 0;                    // the truncation threshold s_{r+1} / s_1 < rel_tol
   double largest_projection_residual = 0;  // max_j |ell_j - P ell_j| / |ell_j|
+  Eigen::VectorXd singular_values;       // of L, all of them
   std::vector<Eigen::MatrixX3d> displacement;  // per case, per model node [m]
   std::vector<ModelLoadCase> basis;      // the r basis loads b_k solved
   Eigen::MatrixXd coefficients;          // r x cases: u_j = sum_k coefficients(k, j) u(b_k)
