@@ -111,15 +111,16 @@ TEST(CampaignFastPath, MatchesFullSolvesWithinTheQuadraticBound) {
   for (std::size_t h = 0; h < hours.size(); ++h) loads.push_back(thermal_load_case(model, day.steps[h], stress_free, "h"));
   const auto fast = superpose_thermal_cases(solver, loads);
   ASSERT_GT(fast.rank, 0);
-  // Eckart-Young: |ell_j - P ell_j| <= s_{r+1} <= 1e-6 s_1 and s_1 <= |L|_F, so relative to the smallest case load
-  // the residual is at most 1e-6 |L|_F / min_j |ell_j|.
+  // Eckart-Young: |ell_j - P ell_j| <= s_{r+1} <= 1e-4 s_1 (the default threshold) and s_1 <= |L|_F, so relative
+  // to the smallest case load the residual is at most 1e-4 |L|_F / min_j |ell_j|.
   double frobenius2 = 0, smallest = INFINITY;
   for (const auto& lc : loads) {
     const double n = thermal_load_vector(lc).norm();
     frobenius2 += n * n;
     smallest = std::min(smallest, n);
   }
-  EXPECT_LE(fast.largest_projection_residual, 1e-6 * std::sqrt(frobenius2) / smallest);
+  EXPECT_LE(fast.largest_projection_residual, 1e-4 * std::sqrt(frobenius2) / smallest);
+  EXPECT_LT(fast.rank, 24);  // the day's 24 load patterns are not independent at that threshold
   auto doubled = [](ModelLoadCase lc) {
     lc.node_dT_mean *= 2.0;
     lc.node_dT_diff *= 2.0;
@@ -136,7 +137,7 @@ TEST(CampaignFastPath, MatchesFullSolvesWithinTheQuadraticBound) {
     const Eigen::MatrixX3d full = solver.solve(loads[j]).displacement;
     double bound = quadratic(loads[j], full) + full.norm() * fast.largest_projection_residual;
     for (int k = 0; k < fast.rank; ++k) bound += std::abs(fast.coefficients(k, Eigen::Index(j))) * qb[std::size_t(k)];
-    const double err = (fast.displacement[j] - full).norm();
+    const double err = (fast.displacement(Eigen::Index(j)) - full).norm();
     EXPECT_LE(err, 2.0 * bound) << "hour " << hours[j];
     worst_ratio = std::max(worst_ratio, err / full.norm());
   }

@@ -239,9 +239,13 @@ CampaignSpec parse_campaign(const std::string& json_text, const std::string& ori
     read_analyses(root, c, base_doc);
     if (root.has("outputs")) {
       const auto out = root.object("outputs");
-      out.allow_only({"plots", "fast_path"});
+      out.allow_only({"plots", "fast_path", "fast_path_tolerance"});
       c.plots = out.boolean("plots", true);
       c.fast_path = out.boolean("fast_path", true);
+      c.fast_path_tolerance = out.number("fast_path_tolerance", c.fast_path_tolerance);
+      if (!(c.fast_path_tolerance > 0 && c.fast_path_tolerance < 1)) {
+        out.fail("fast_path_tolerance", "give a truncation threshold in (0, 1), e.g. 1e-4");
+      }
     }
     return c;
   } catch (const ConfigError& e) {

@@ -54,6 +54,7 @@ struct CampaignSpec {
   AdjustmentAnalysis adjustment;
   bool plots = true;                         // outputs.plots
   bool fast_path = true;                     // outputs.fast_path: thermal superposition when no adjustment needs full solves
+  double fast_path_tolerance = 1e-4;         // outputs.fast_path_tolerance: its SVD truncation s_{r+1} / s_1
 };
 
 // Reads a campaign; `origin` names it in messages, `base_dir` resolves a relative "base" file. Throws ConfigError

@@ -86,9 +86,9 @@ struct DesignRunner::Impl {
         const auto& l = loads(k);
         all.insert(all.end(), l.begin(), l.end());
       }
-      superposed = superpose_thermal_cases(*solver, all);
+      superposed = superpose_thermal_cases(*solver, all, c.fast_path_tolerance);
     }
-    return superposed->displacement[s * c.hours.size() + h];
+    return superposed->displacement(Eigen::Index(s * c.hours.size() + h));
   }
 
   void adjustment_cells(std::size_t s, std::size_t h, std::vector<std::string>& cells) {

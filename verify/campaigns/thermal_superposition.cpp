@@ -53,7 +53,6 @@ ThermalSuperposition superpose_thermal_cases(StaticSolver& solver, const std::ve
     }
   }
   const Eigen::Index nn = first.node_dT_mean.size(), nd = first.node_dT_diff.size();
-  std::vector<Eigen::MatrixX3d> basis;
   for (int k = 0; k < r; ++k) {
     ModelLoadCase b = first;
     b.name = fmt::format("thermal_basis_{}", k);
@@ -61,17 +60,19 @@ ThermalSuperposition superpose_thermal_cases(StaticSolver& solver, const std::ve
     b.node_dT_mean = bk.head(nn);
     b.node_dT_diff = bk.segment(nn, nd);
     b.beam_dT = bk.tail(first.beam_dT.size());
-    basis.push_back(solver.solve(b).displacement);
+    out.basis_displacement.push_back(solver.solve(b).displacement);
     out.basis.push_back(std::move(b));
   }
   out.coefficients = C;
-  const Eigen::Index nodes = basis.empty() ? 0 : basis.front().rows();
-  for (Eigen::Index j = 0; j < L.cols(); ++j) {
-    Eigen::MatrixX3d u = Eigen::MatrixX3d::Zero(nodes, 3);
-    for (int k = 0; k < r; ++k) u += C(k, j) * basis[std::size_t(k)];
-    out.displacement.push_back(std::move(u));
-  }
   return out;
+}
+
+Eigen::MatrixX3d ThermalSuperposition::displacement(Eigen::Index j) const {
+  if (j < 0 || j >= coefficients.cols()) throw InternalError(fmt::format("superposed case {} out of range", j));
+  const Eigen::Index nodes = basis_displacement.empty() ? 0 : basis_displacement.front().rows();
+  Eigen::MatrixX3d u = Eigen::MatrixX3d::Zero(nodes, 3);
+  for (int k = 0; k < rank; ++k) u += coefficients(k, j) * basis_displacement[std::size_t(k)];
+  return u;
 }
 
 }  // namespace rtb::campaigns
