@@ -86,6 +86,9 @@ class AdjustmentCampaign {
   Eigen::MatrixXd model_z(const AdjustmentSet& set, const std::string& model, int mode_count,
                           ActuatorLoad actuation = ActuatorLoad::Stack);
   const bodies::ModelLoadCase& base() const { return base_; }
+  // Later runs start from `base`; the measured influence and plate models already built are kept (a campaign
+  // over many thermal cases of one design measures them once, about the first base).
+  void set_base(bodies::ModelLoadCase base) { base_ = std::move(base); }
 
  private:
   bodies::TruthPlant& plant_;
