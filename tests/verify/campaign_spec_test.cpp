@@ -11,7 +11,7 @@
 #include "verify/campaigns/counter_draws.h"
 #include "verify/campaigns/task_expansion.h"
 
-namespace rtb::campaigns {
+namespace rtb::verify {
 namespace {
 
 CampaignSpec parse(const std::string& text) { return parse_campaign(text, "test.json", "."); }
@@ -109,4 +109,4 @@ TEST(CampaignTasks, ExpansionIsOneToOneAndDesignsAreContiguous) {
 }
 
 }  // namespace
-}  // namespace rtb::campaigns
+}  // namespace rtb::verify

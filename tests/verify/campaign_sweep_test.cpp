@@ -20,7 +20,7 @@
 #include "verify/campaigns/thermal_superposition.h"
 #include "verify/thermal/thermal_load.h"
 
-namespace rtb::campaigns {
+namespace rtb::verify {
 namespace {
 
 namespace fs = std::filesystem;
@@ -148,4 +148,4 @@ TEST(CampaignFastPath, MatchesFullSolvesWithinTheQuadraticBound) {
 }
 
 }  // namespace
-}  // namespace rtb::campaigns
+}  // namespace rtb::verify

@@ -14,7 +14,7 @@
 #include "core/spec_json.h"
 #include "thermal/season.h"
 
-namespace rtb::campaigns {
+namespace rtb::verify {
 
 namespace {
 
@@ -258,4 +258,4 @@ CampaignSpec load_campaign(const std::filesystem::path& file) {
   return parse_campaign(read_text(file, "campaign file"), file.string(), dir);
 }
 
-}  // namespace rtb::campaigns
+}  // namespace rtb::verify

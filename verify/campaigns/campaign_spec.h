@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace rtb::campaigns {
+namespace rtb::verify {
 
 // One named design: values of the description replaced at JSON-pointer key paths (RFC 6901, "/a/0/b").
 struct CampaignVariant {
@@ -63,4 +63,4 @@ CampaignSpec parse_campaign(const std::string& json_text, const std::string& ori
                             const std::filesystem::path& base_dir);
 CampaignSpec load_campaign(const std::filesystem::path& file);
 
-}  // namespace rtb::campaigns
+}  // namespace rtb::verify

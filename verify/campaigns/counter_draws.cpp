@@ -9,7 +9,7 @@
 #include <Random123/philox.h>
 #pragma GCC diagnostic pop
 
-namespace rtb::campaigns {
+namespace rtb::verify {
 
 namespace {
 double to_open_unit(std::uint64_t bits) {
@@ -37,4 +37,4 @@ double philox_symmetric_uniform(std::uint64_t seed, std::uint64_t draw, std::uin
   return 2.0 * philox_uniform_pair(seed, draw, stream).u1 - 1.0;
 }
 
-}  // namespace rtb::campaigns
+}  // namespace rtb::verify

@@ -7,7 +7,7 @@
 #pragma once
 #include <cstdint>
 
-namespace rtb::campaigns {
+namespace rtb::verify {
 
 // Two independent uniforms in (0, 1) (never 0 or 1: 53-bit mantissas offset by half an ulp).
 struct UniformPair {
@@ -22,4 +22,4 @@ double philox_normal(std::uint64_t seed, std::uint64_t draw, std::uint32_t strea
 // A uniform variate on (-1, 1) of (seed, draw, stream).
 double philox_symmetric_uniform(std::uint64_t seed, std::uint64_t draw, std::uint32_t stream);
 
-}  // namespace rtb::campaigns
+}  // namespace rtb::verify

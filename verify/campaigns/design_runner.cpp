@@ -17,7 +17,7 @@
 #include "verify/surface/surface_error.h"
 #include "verify/thermal/thermal_load.h"
 
-namespace rtb::campaigns {
+namespace rtb::verify {
 
 namespace {
 std::string cell(double v) { return fmt::format("{:.9g}", v); }
@@ -146,4 +146,4 @@ std::vector<std::string> DesignRunner::figures(const CampaignTask& task) {
   return cells;
 }
 
-}  // namespace rtb::campaigns
+}  // namespace rtb::verify

@@ -14,7 +14,7 @@
 #include "verify/campaigns/campaign_spec.h"
 #include "verify/campaigns/task_expansion.h"
 
-namespace rtb::campaigns {
+namespace rtb::verify {
 
 // The CSV header cells of the figures (after the task parameters).
 std::vector<std::string> figure_header(const CampaignSpec& c);
@@ -36,4 +36,4 @@ class DesignRunner {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace rtb::campaigns
+}  // namespace rtb::verify

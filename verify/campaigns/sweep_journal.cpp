@@ -9,7 +9,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 
-namespace rtb::campaigns {
+namespace rtb::verify {
 
 namespace fs = std::filesystem;
 
@@ -82,4 +82,4 @@ std::string SweepJournal::row(long long id) const {
   return s;
 }
 
-}  // namespace rtb::campaigns
+}  // namespace rtb::verify

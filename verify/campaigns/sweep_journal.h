@@ -7,7 +7,7 @@
 #include <set>
 #include <string>
 
-namespace rtb::campaigns {
+namespace rtb::verify {
 
 class SweepJournal {
  public:
@@ -27,4 +27,4 @@ class SweepJournal {
   std::filesystem::path task_file(long long id) const;
 };
 
-}  // namespace rtb::campaigns
+}  // namespace rtb::verify

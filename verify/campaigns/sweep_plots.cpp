@@ -8,7 +8,7 @@
 #include "core/error.h"
 #include "render/line_plot.h"
 
-namespace rtb::campaigns {
+namespace rtb::verify {
 
 namespace {
 
@@ -160,4 +160,4 @@ std::vector<std::filesystem::path> write_sweep_plots(const CampaignSpec& c, cons
   return written;
 }
 
-}  // namespace rtb::campaigns
+}  // namespace rtb::verify

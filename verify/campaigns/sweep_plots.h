@@ -10,11 +10,11 @@
 
 #include "verify/campaigns/campaign_spec.h"
 
-namespace rtb::campaigns {
+namespace rtb::verify {
 
 // `table`: results.csv's text. Writes rms_vs_hour.png, variants.png (more than one variant) and
 // monte_carlo.png (more than one draw) in `dir`; returns their paths.
 std::vector<std::filesystem::path> write_sweep_plots(const CampaignSpec& c, const std::string& table,
                                                      const std::filesystem::path& dir);
 
-}  // namespace rtb::campaigns
+}  // namespace rtb::verify

@@ -20,7 +20,7 @@
 #include "verify/campaigns/sweep_plots.h"
 #include "verify/campaigns/task_expansion.h"
 
-namespace rtb::campaigns {
+namespace rtb::verify {
 
 namespace {
 
@@ -185,4 +185,4 @@ SweepSummary run_sweep(const CampaignSpec& c, const std::string& campaign_text, 
   return s;
 }
 
-}  // namespace rtb::campaigns
+}  // namespace rtb::verify

@@ -11,7 +11,7 @@
 
 #include "verify/campaigns/campaign_spec.h"
 
-namespace rtb::campaigns {
+namespace rtb::verify {
 
 struct SweepOptions {
   std::filesystem::path out;
@@ -38,4 +38,4 @@ SweepSummary run_sweep(const CampaignSpec& c, const std::string& campaign_text, 
 // The CSV header line of the campaign's table.
 std::string results_header(const CampaignSpec& c);
 
-}  // namespace rtb::campaigns
+}  // namespace rtb::verify

@@ -8,7 +8,7 @@
 #include "core/spec_json.h"
 #include "verify/campaigns/counter_draws.h"
 
-namespace rtb::campaigns {
+namespace rtb::verify {
 
 namespace {
 int draws_per_variant(const CampaignSpec& c) { return std::max(1, c.draws); }
@@ -88,4 +88,4 @@ std::vector<std::string> task_parameter_cells(const CampaignSpec& c, const Campa
   return cells;
 }
 
-}  // namespace rtb::campaigns
+}  // namespace rtb::verify

@@ -11,7 +11,7 @@
 
 #include "verify/campaigns/campaign_spec.h"
 
-namespace rtb::campaigns {
+namespace rtb::verify {
 
 struct CampaignTask {
   long long id = 0;
@@ -36,4 +36,4 @@ std::string design_description(const CampaignSpec& c, int design);
 std::vector<std::string> task_parameter_header(const CampaignSpec& c);
 std::vector<std::string> task_parameter_cells(const CampaignSpec& c, const CampaignTask& t);
 
-}  // namespace rtb::campaigns
+}  // namespace rtb::verify

@@ -8,7 +8,7 @@
 
 #include "core/error.h"
 
-namespace rtb::campaigns {
+namespace rtb::verify {
 
 Eigen::VectorXd thermal_load_vector(const bodies::ModelLoadCase& load) {
   Eigen::VectorXd ell(load.node_dT_mean.size() + load.node_dT_diff.size() + load.beam_dT.size());
@@ -75,4 +75,4 @@ Eigen::MatrixX3d ThermalSuperposition::displacement(Eigen::Index j) const {
   return u;
 }
 
-}  // namespace rtb::campaigns
+}  // namespace rtb::verify

@@ -18,7 +18,7 @@
 #include "bodies/static_solver.h"
 #include "bodies/structure_model.h"
 
-namespace rtb::campaigns {
+namespace rtb::verify {
 
 struct ThermalSuperposition {
   int rank = 0;                          // basis solves used
@@ -42,4 +42,4 @@ Eigen::VectorXd thermal_load_vector(const bodies::ModelLoadCase& load);
 ThermalSuperposition superpose_thermal_cases(bodies::StaticSolver& solver, const std::vector<bodies::ModelLoadCase>& loads,
                                              double rel_tol = 1e-4);
 
-}  // namespace rtb::campaigns
+}  // namespace rtb::verify

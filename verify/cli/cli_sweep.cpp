@@ -31,15 +31,15 @@ void add_sweep_command(CLI::App& root) {
   cmd->add_flag("--exact", o->exact, "Full truth-plant solves for every thermal case (no superposition fast path)");
   cmd->add_flag("--json", o->json, "Print the summary as JSON");
   cmd->callback([o] {
-    const auto c = campaigns::load_campaign(o->campaign);
+    const auto c = load_campaign(o->campaign);
     std::ifstream in(o->campaign, std::ios::binary);
     std::stringstream text;
     text << in.rdbuf();
-    campaigns::SweepOptions so;
+    SweepOptions so;
     so.out = o->out;
     so.jobs = o->jobs;
     so.exact = o->exact;
-    const auto s = campaigns::run_sweep(c, text.str(), so);
+    const auto s = run_sweep(c, text.str(), so);
     nlohmann::json plots = nlohmann::json::array();
     for (const auto& p : s.plots) plots.push_back(p.string());
     if (o->json) {
