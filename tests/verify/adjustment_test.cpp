@@ -307,8 +307,8 @@ TEST(AdjustmentCampaign, SharedMeasurementsAreTheOnesEachPlantWouldTake) {
   // The influence is probed from the unloaded structure within the stacks' range, so a plant with the range
   // lifted (and a campaign with another base) measures exactly what the description's plant measured: the same
   // static solves on the same stiffness, bit for bit (tolerance 0).
-  auto& d = rig(Stroke::description);
-  auto& u = rig(Stroke::unlimited);
+  auto& d = rig(Stroke::Description);
+  auto& u = rig(Stroke::Unlimited);
   auto shared = std::make_shared<CampaignMeasurements>();
   AdjustmentCampaign on_description(*d.plant, *d.solver, d.base, shared);
   AdjustmentCampaign sharing(*u.plant, *u.solver, u.base, shared);

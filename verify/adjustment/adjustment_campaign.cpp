@@ -134,7 +134,7 @@ AdjustmentCase AdjustmentCampaign::run(const std::string& set_name, ControllerKi
   c.weights = lqr_weights_key(o.design.lqr_weights);
   c.gain = o.table3_gain ? "table3" : "design";
   c.target = o.loop.target;
-  if (o.table3_gain && kind != ControllerKind::lqr)
+  if (o.table3_gain && kind != ControllerKind::Lqr)
     throw ConfigError("gain table3 is the paper's LQR gain: it needs controller lqr, not " + c.controller);
   if (o.table3_gain) check_paper_set(set, "gain table3 (Table 3's printed K, N/um)");
   const Eigen::MatrixXd Zm = model_z(set, model, o.mode_count, o.actuation);

@@ -38,7 +38,7 @@ struct AdjustmentCaseOptions {
 struct AdjustmentCase {
   std::string set, controller, model;
   std::string actuation = "stack", weights = "default", gain = "design";
-  AdjustmentTarget target = AdjustmentTarget::zero;
+  AdjustmentTarget target = AdjustmentTarget::Zero;
   bool refused = false;
   std::string refusal;            // why it was not run
   double radius_on_model = 0, radius_on_truth = 0;

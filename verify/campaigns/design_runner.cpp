@@ -78,7 +78,7 @@ struct DesignRunner::Impl {
     return season_loads.emplace(s, std::move(out)).first->second;
   }
 
-  Eigen::MatrixX3d bodies::displacement(std::size_t s, std::size_t h) {
+  Eigen::MatrixX3d displacement(std::size_t s, std::size_t h) {
     if (!fast) return solver->solve(loads(s)[h]).displacement;
     if (!superposed) {
       std::vector<bodies::ModelLoadCase> all;

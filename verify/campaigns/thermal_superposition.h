@@ -31,7 +31,7 @@ struct ThermalSuperposition {
 
   // The superposed displacement of case j, per model node [m] (formed on demand: a year of cases would not fit
   // in memory as displacement fields).
-  Eigen::MatrixX3d bodies::displacement(Eigen::Index j) const;
+  Eigen::MatrixX3d displacement(Eigen::Index j) const;
 };
 
 // The temperature-rise vector ell of a thermal load case.

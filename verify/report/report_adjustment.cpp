@@ -81,7 +81,7 @@ void snapshots(Report& rep, AdjustmentPlant& adj, const AdjustmentCase& c, rende
   auto scene_after = plant_scene(model, after.displacement, set.plates);
   render::SnapshotOptions o;
   o.deformation_scale = render::auto_deformation_scale(scene_before);
-  o.range = render::RangeMode::fixed;
+  o.range = render::RangeMode::Fixed;
   const double m = c.run.before().panel.cwiseAbs().maxCoeff();  // the field is in metres (shown in um)
   o.range_min = -m;
   o.range_max = m;
@@ -116,10 +116,10 @@ void adjustment_section(Report& rep, ReportContext& ctx) {
     Report::progress("shape adjustment: LQR on " + p.name + " with the description's stacks");
     bool has = false;
     for (const auto& a : model.actuators) has = has || model.spec.plates[a.plate].name == p.name;
-    if (has) limited.push_back(campaign.run(p.name, ControllerKind::lqr, "measured", co));
+    if (has) limited.push_back(campaign.run(p.name, ControllerKind::Lqr, "measured", co));
   }
   Report::progress("shape adjustment: LQR on the whole antenna with the description's stacks");
-  limited.push_back(campaign.run("all", ControllerKind::lqr, "measured", co));
+  limited.push_back(campaign.run("all", ControllerKind::Lqr, "measured", co));
   for (const auto& c : limited) js["description_stacks"].push_back(adjustment_json(c));
 
   Report::progress("shape adjustment: unlimited stroke (a second truth plant)");
@@ -140,13 +140,13 @@ void adjustment_section(Report& rep, ReportContext& ctx) {
   }
   for (const char* m : {"paper", "modal", "modal_pair", "modal_residual"}) {
     Report::progress("shape adjustment, unlimited stroke: " + paper_plate + ", LQR on the " + m + " model");
-    unlimited.push_back(campaign_u.run(paper_plate, ControllerKind::lqr, m, co));
+    unlimited.push_back(campaign_u.run(paper_plate, ControllerKind::Lqr, m, co));
   }
   // LQR on each of the other plates, for the per-plate before/after snapshots.
   for (const auto& c : limited) {
     if (c.set == paper_plate || c.set == "all") continue;
     Report::progress("shape adjustment, unlimited stroke: " + c.set + ", lqr on the measured model");
-    unlimited.push_back(campaign_u.run(c.set, ControllerKind::lqr, "measured", co));
+    unlimited.push_back(campaign_u.run(c.set, ControllerKind::Lqr, "measured", co));
   }
   for (const auto& c : unlimited) js["unlimited_stroke"].push_back(adjustment_json(c));
 
