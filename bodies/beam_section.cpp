@@ -1,6 +1,8 @@
 // Beam cross-section properties: solid rectangle and thin-walled rectangular box.
 #include "bodies/beam_section.h"
 
+#include "core/number_format.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -80,8 +82,8 @@ BeamSection box_beam_section(double E, double G, double rho, double alpha, doubl
   require_positive(height, "height", fn);
   require_positive(wall, "wall thickness", fn);
   if (!(2.0 * wall < std::min(width, height)))
-    throw ConfigError(std::string(fn) + ": wall thickness " + std::to_string(wall) +
-                      " m must be less than half the smaller side (" + std::to_string(std::min(width, height)) + " m)");
+    throw ConfigError(std::string(fn) + ": wall thickness " + format_number(wall, 6) +
+                      " m must be less than half the smaller side (" + format_number(std::min(width, height), 6) + " m)");
   BeamSection s{};
   s.E = E;
   s.G = G;

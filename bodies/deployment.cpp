@@ -6,6 +6,8 @@
 // q = theta - theta_deployed, so q = -theta_deployed is stowed and q = 0 deployed.
 #include "bodies/deployment.h"
 
+#include "core/number_format.h"
+
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 #include <chrono>
@@ -327,7 +329,7 @@ DeploymentModel::DeploymentModel(const StructureSpec& spec) : impl_(std::make_un
   m.bus = combine(bus, mass_of(static_cast<int>(fp - spec.plates.begin())));
   m.gap = clearance(m.stowed, thickness);
   if (!(m.gap > 0)) {
-    throw ModelError("deployment: the stowed plates pass through each other (clear gap " + std::to_string(m.gap) +
+    throw ModelError("deployment: the stowed plates pass through each other (clear gap " + format_number(m.gap, 6) +
                      " m); stack the folded plates by moving the axis_z_m of the lower wing's hinges down");
   }
 }
@@ -514,7 +516,7 @@ DeploymentResult DeploymentModel::run(const DeploymentOptions& opt) const {
     const auto status = ts.stepTo(t);
     if (status == SimTK::Integrator::InvalidSuccessfulStepStatus || integ.isSimulationOver()) {
       if (ts.getState().getTime() < t - 1e-12) {
-        throw SolverError("deployment: the integrator stopped at t = " + std::to_string(ts.getState().getTime()) +
+        throw SolverError("deployment: the integrator stopped at t = " + format_number(ts.getState().getTime(), 6) +
                           " s: " + integ.getTerminationReasonString(integ.getTerminationReason()));
       }
     }

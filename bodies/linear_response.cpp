@@ -1,6 +1,8 @@
 // Linear static response of the truth plant (see linear_response.h).
 #include "bodies/linear_response.h"
 
+#include "core/number_format.h"
+
 #include "core/error.h"
 
 namespace rtb::bodies {
@@ -10,7 +12,7 @@ Eigen::VectorXd reference_generalized_force(TruthPlant& plant, const ModelLoadCa
   const auto clamps = plant.set_load(load);
   if (!clamps.empty()) {
     throw ModelError("load case '" + load.name + "': actuator " + clamps[0].actuator + " would need " +
-                     std::to_string(clamps[0].commanded) + " V, beyond its limits; lower the load");
+                     format_number(clamps[0].commanded, 6) + " V, beyond its limits; lower the load");
   }
   // At the reference configuration every element is unstrained, so Simbody's generalized force is the applied
   // part alone.

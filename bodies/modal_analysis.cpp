@@ -1,6 +1,8 @@
 // Lowest modes of the truth plant by shift-invert Lanczos (see modal_analysis.h; criteria in docs/modes.md).
 #include "bodies/modal_analysis.h"
 
+#include "core/number_format.h"
+
 #include <Eigen/SparseCholesky>
 #include <Spectra/MatOp/SparseSymMatProd.h>
 #include <Spectra/SymGEigsShiftSolver.h>
@@ -31,7 +33,7 @@ class ShiftedCholesky {
     const SpMat A = K_ - sigma * M_;
     ldlt_.compute(A);
     if (ldlt_.info() != Eigen::Success || (ldlt_.vectorD().array() <= 0).any()) {
-      throw SolverError("modal analysis: K - sigma M (sigma = " + std::to_string(sigma) +
+      throw SolverError("modal analysis: K - sigma M (sigma = " + format_number(sigma, 6) +
                         ") is not positive definite; the stiffness has a negative direction (an unstable "
                         "configuration) or the mass matrix is singular");
     }
@@ -73,7 +75,7 @@ ModalSolution solve_lowest_modes(const SpMat& K, const SpMat& M, const ModalOpti
   for (int i = 0; i < n; ++i) {
     if (!(md[i] > 0)) {
       throw ModelError("modal analysis: mobility " + std::to_string(i) + " has no mass (M_ii = " +
-                       std::to_string(md[i]) + "); give every node a mass and rotary inertia");
+                       format_number(md[i], 6) + "); give every node a mass and rotary inertia");
     }
     s.eigenvalue_scale = std::max(s.eigenvalue_scale, kd[i] / md[i]);
   }

@@ -2,6 +2,8 @@
 // local forces and stiffness to the global node DOFs [theta, u] (Rankin & Nour-Omid 1988; Felippa & Haugen 2005).
 #include "bodies/shell_mitc4.h"
 
+#include "core/number_format.h"
+
 #include <Eigen/Dense>
 #include <cmath>
 #include <string>
@@ -129,8 +131,8 @@ ShellReference shell_mitc4_reference(const ShellSection& s, const ShellElementIn
   double warp = 0.0;
   for (int i = 0; i < 4; ++i) warp = std::max(warp, std::abs(p3[i].z()));
   if (warp > kShellMaxWarpRatio * std::sqrt(area))
-    throw ModelError("shell element: reference quadrilateral is warped: nodes lie " + std::to_string(warp) +
-                     " m off their mean plane, more than " + std::to_string(kShellMaxWarpRatio) +
+    throw ModelError("shell element: reference quadrilateral is warped: nodes lie " + format_number(warp, 6) +
+                     " m off their mean plane, more than " + format_number(kShellMaxWarpRatio, 6) +
                      " x sqrt(area); refine the mesh");
   ref.loc = shell_mitc4_local(s, p, in.dT_mean, in.dT_diff);
   ref.dT_mean = in.dT_mean;
@@ -168,7 +170,7 @@ ElementForce24 corotate(const ShellReference& ref, const ShellElementInput& in, 
         rotation_log_t<long double>(ax.E.transpose() * in.R[i].cast<long double>() * ref.E0).cast<double>();
     if (th.norm() > 3.0)
       throw ModelError("shell element: deformational rotation at node " + std::to_string(i) + " is " +
-                       std::to_string(th.norm()) + " rad (> 3 rad); the element is torn apart");
+                       format_number(th.norm(), 6) + " rad (> 3 rad); the element is torn apart");
     d.segment<3>(6 * i) = th;
     const Eigen::Matrix3d JE = left_jacobian_inverse(th) * Et;
     // d theta_d = J^{-1} E^T (d theta_i - omega);  d u_d = E^T (dx_i - dc + [r]x omega)

@@ -4,6 +4,8 @@
 // gamma = [w,x + theta_y, w,y - theta_x].
 #include "bodies/shell_mitc4_local.h"
 
+#include "core/number_format.h"
+
 #include <Eigen/Dense>
 #include <cmath>
 #include <string>
@@ -122,7 +124,7 @@ void check_geometry(const std::array<Eigen::Vector2d, 4>& p) {
     // largest squared edge (an interior angle of about 1e-8 rad or more).
     if (!(detJ > 1e-10 * 0.25 * scale))
       throw ModelError("shell element: quadrilateral is degenerate, non-convex or not counter-clockwise about its "
-                       "normal at node " + std::to_string(i) + " (corner Jacobian " + std::to_string(detJ) +
+                       "normal at node " + std::to_string(i) + " (corner Jacobian " + format_number(detJ, 6) +
                        "); check the node order and that no three nodes are collinear");
   }
 }

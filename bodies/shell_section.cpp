@@ -1,6 +1,8 @@
 // Shell section resultants: isotropic Mindlin plate and Allen/Zenkert thin-face sandwich.
 #include "bodies/shell_section.h"
 
+#include "core/number_format.h"
+
 #include <cmath>
 #include <string>
 
@@ -18,7 +20,7 @@ void require_finite(double v, const char* what, const char* fn) {
 
 void require_poisson(double nu, const char* fn) {
   if (!(nu > -1.0 && nu < 0.5))
-    throw ConfigError(std::string(fn) + ": Poisson ratio must lie in (-1, 0.5) (got " + std::to_string(nu) + ")");
+    throw ConfigError(std::string(fn) + ": Poisson ratio must lie in (-1, 0.5) (got " + format_number(nu, 6) + ")");
 }
 
 // Plane-stress reduced stiffness pattern of an isotropic material, divided by E/(1-nu^2).

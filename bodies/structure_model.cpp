@@ -1,5 +1,7 @@
 // StructureSpec -> StructureModel (see structure_model.h).
 #include "bodies/structure_model.h"
+
+#include "core/number_format.h"
 #include "bodies/structure_checks.h"
 #include "core/piezo_stack.h"
 
@@ -54,8 +56,8 @@ int StructureModel::plate_node_near(const PlatePoint& p, double* distance) const
     diag = std::max(diag, (mesh.nodes.row(mesh.quads(e, 1)) - mesh.nodes.row(mesh.quads(e, 3))).norm());
   }
   if (best_d > diag) {
-    throw ConfigError("point (" + std::to_string(p.at.x()) + ", " + std::to_string(p.at.y()) + ") m is not on plate '" +
-                      p.plate + "' (nearest node " + std::to_string(best_d) + " m away)");
+    throw ConfigError("point (" + format_number(p.at.x(), 6) + ", " + format_number(p.at.y(), 6) + ") m is not on plate '" +
+                      p.plate + "' (nearest node " + format_number(best_d, 6) + " m away)");
   }
   if (distance) *distance = best_d;
   return plate_nodes[k][best];
@@ -193,7 +195,7 @@ StructureModel build_structure_model(const StructureSpec& spec) {
       }
       if (count == 0) {
         throw ConfigError("supports." + s.name + ": no node of plate '" + s.point.plate + "' lies within radius " +
-                          std::to_string(s.radius) + " m; enlarge radius_m or refine the mesh");
+                          format_number(s.radius, 6) + " m; enlarge radius_m or refine the mesh");
       }
     } else {
       m.nodes[node_near(m, s.point, "supports." + s.name)].fix |= s.fix;

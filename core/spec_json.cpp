@@ -1,5 +1,7 @@
 // JSON structure description -> StructureSpec, with the checks listed in docs/configuration.md.
 #include "core/spec_json.h"
+
+#include "core/number_format.h"
 #include "core/deployment_spec_json.h"
 
 #include <Eigen/Geometry>
@@ -199,7 +201,7 @@ void check_plate(const PlateSpec& p, const JsonObject& o) {
     const double r0 = p.corners[i].norm(), r1 = p.corners[(i + 1) % 4].norm();
     if (std::abs(r0 - r1) > 1e-6 * std::max(r0, r1)) {
       o.fail("arc_edges", "edge " + std::to_string(i) + " is an arc about the z axis, so its corners must be at the "
-                          "same radius (found " + std::to_string(r0) + " m and " + std::to_string(r1) + " m)");
+                          "same radius (found " + format_number(r0, 6) + " m and " + format_number(r1, 6) + " m)");
     }
   }
 }

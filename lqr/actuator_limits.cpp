@@ -1,6 +1,8 @@
 // Actuator limits: validation and the component-wise saturation of a command.
 #include "lqr/actuator_limits.h"
 
+#include "core/number_format.h"
+
 #include <cmath>
 #include <limits>
 #include <string>
@@ -16,8 +18,8 @@ ActuatorLimits ActuatorLimits::unlimited(Eigen::Index m) {
 
 ActuatorLimits ActuatorLimits::symmetric(Eigen::Index m, double step_max, double total_max) {
   if (!(step_max >= 0.0) || !(total_max >= 0.0))
-    throw ConfigError("actuator limits must be >= 0 (got step " + std::to_string(step_max) + ", total " +
-                      std::to_string(total_max) + ")");
+    throw ConfigError("actuator limits must be >= 0 (got step " + format_number(step_max, 6) + ", total " +
+                      format_number(total_max, 6) + ")");
   ActuatorLimits l;
   l.step_lower = Eigen::VectorXd::Constant(m, -step_max);
   l.step_upper = Eigen::VectorXd::Constant(m, step_max);
@@ -35,7 +37,7 @@ void ActuatorLimits::validate(Eigen::Index m) const {
     for (Eigen::Index i = 0; i < m; ++i)
       if (std::isnan(lo(i)) || std::isnan(hi(i)) || !(lo(i) <= 0.0) || !(hi(i) >= 0.0))
         throw ConfigError(std::string("actuator ") + std::to_string(i + 1) + " " + what + " limits [" +
-                          std::to_string(lo(i)) + ", " + std::to_string(hi(i)) +
+                          format_number(lo(i), 6) + ", " + format_number(hi(i), 6) +
                           "] must satisfy lower <= 0 <= upper");
   };
   check(step_lower, step_upper, "step");

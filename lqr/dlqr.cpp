@@ -1,6 +1,8 @@
 // Discrete LQR gain and closed-loop spectrum from the stabilising Riccati solution.
 #include "lqr/dlqr.h"
 
+#include "core/number_format.h"
+
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -29,7 +31,7 @@ LqrDesign dlqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::
   d.closed_loop_eigenvalues = Eigen::Map<Eigen::VectorXcd>(ev.data(), static_cast<Eigen::Index>(ev.size()));
   if (!(std::abs(ev.front()) < 1.0))
     throw SolverError("the LQR closed loop A - BK is not stable (spectral radius " +
-                      std::to_string(std::abs(ev.front())) + "); the Riccati problem is too ill-conditioned");
+                      format_number(std::abs(ev.front()), 6) + "); the Riccati problem is too ill-conditioned");
   return d;
 }
 

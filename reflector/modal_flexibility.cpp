@@ -1,6 +1,8 @@
 // Modal flexibility with static residual correction (see modal_flexibility.h).
 #include "reflector/modal_flexibility.h"
 
+#include "core/number_format.h"
+
 #include <cmath>
 #include <string>
 
@@ -19,7 +21,7 @@ Eigen::MatrixXd modal_flexibility(const Eigen::MatrixXd& phi_out, const Eigen::M
                         " eigenvalues; one column per mode expected");
   for (Eigen::Index i = 0; i < omega2.size(); ++i)
     if (!(omega2(i) > 0) || !std::isfinite(omega2(i)))
-      throw ModelError("modal flexibility: eigenvalue omega^2 = " + std::to_string(omega2(i)) + " of mode column " +
+      throw ModelError("modal flexibility: eigenvalue omega^2 = " + format_number(omega2(i), 6) + " of mode column " +
                        std::to_string(i + 1) + " is not positive; a free rigid-body mode has no flexibility, drop it");
   return phi_out * omega2.cwiseInverse().asDiagonal() * phi_act.transpose();
 }
@@ -64,7 +66,7 @@ ModalFlexibilityModel build_modal_model(const PlateModeSet& modes, const Surface
     m.omega2(k) = modes.eigenvalues(sel.columns[static_cast<size_t>(k)]);
     if (!(m.omega2(k) > 0))
       throw ModelError("modal model of plate " + modes.plate + ": mode " + std::to_string(sel.mode_numbers[static_cast<size_t>(k)]) +
-                       " has eigenvalue " + std::to_string(m.omega2(k)) +
+                       " has eigenvalue " + format_number(m.omega2(k), 6) +
                        " <= 0 (a free rigid-body motion); support the structure or drop the mode");
   }
   m.phi_act = m.actuator_sampling.weights * shapes;

@@ -1,6 +1,8 @@
 // The paper's modal approximate model, Eq. 1-14 (see paper_model.h).
 #include "reflector/paper_model.h"
 
+#include "core/number_format.h"
+
 #include <algorithm>
 
 #include "core/error.h"
@@ -24,9 +26,9 @@ void check_inside(const Eigen::MatrixX2d& p, const BoundingBox& b, const std::st
   for (Eigen::Index r = 0; r < p.rows(); ++r)
     if (p(r, 0) < b.x_min - tol || p(r, 0) > b.x_max + tol || p(r, 1) < b.y_min - tol || p(r, 1) > b.y_max + tol)
       throw ConfigError("paper model of plate " + plate + ": " + what + " point " + std::to_string(r + 1) + " (x = " +
-                        std::to_string(p(r, 0)) + " m, y = " + std::to_string(p(r, 1)) +
-                        " m) lies outside the plate's nodes (x " + std::to_string(b.x_min) + ".." + std::to_string(b.x_max) +
-                        ", y " + std::to_string(b.y_min) + ".." + std::to_string(b.y_max) + " m); place it on the plate");
+                        format_number(p(r, 0), 6) + " m, y = " + format_number(p(r, 1), 6) +
+                        " m) lies outside the plate's nodes (x " + format_number(b.x_min, 6) + ".." + format_number(b.x_max, 6) +
+                        ", y " + format_number(b.y_min, 6) + ".." + format_number(b.y_max, 6) + " m); place it on the plate");
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 // PLplot line plots (see line_plot.h).
 #include "render/line_plot.h"
 
+#include "core/number_format.h"
+
 #include <plstream.h>
 
 #include <algorithm>
@@ -29,7 +31,7 @@ Image render_line_plot(const LinePlotSpec& spec) {
                           std::to_string(i));
       }
       if (spec.log_y && !(s.y(i) > 0.0)) {
-        throw ConfigError("series '" + s.name + "' of plot '" + spec.title + "' has y = " + std::to_string(s.y(i)) +
+        throw ConfigError("series '" + s.name + "' of plot '" + spec.title + "' has y = " + format_number(s.y(i), 6) +
                           " at index " + std::to_string(i) + ": a logarithmic y axis needs y > 0");
       }
       const double y = spec.log_y ? std::log10(s.y(i)) : s.y(i);

@@ -1,6 +1,8 @@
 // Nice tick values after Heckbert (1990) (see nice_ticks.h).
 #include "render/nice_ticks.h"
 
+#include "core/number_format.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -22,7 +24,7 @@ double nice_number(double x) {
 
 Ticks nice_ticks(double lo, double hi, int target) {
   if (!std::isfinite(lo) || !std::isfinite(hi) || !(hi > lo)) {
-    throw ConfigError("tick range [" + std::to_string(lo) + ", " + std::to_string(hi) +
+    throw ConfigError("tick range [" + format_number(lo, 6) + ", " + format_number(hi, 6) +
                       "] is empty or not finite: give a lower bound below the upper bound");
   }
   if (target < 2) target = 2;
@@ -50,7 +52,7 @@ std::string tick_label(double value, int decimals) {
 
 double nice_floor(double x) {
   if (!(x > 0.0) || !std::isfinite(x)) {
-    throw ConfigError("nice_floor needs a positive finite number, got " + std::to_string(x));
+    throw ConfigError("nice_floor needs a positive finite number, got " + format_number(x, 6));
   }
   const double p = std::pow(10.0, std::floor(std::log10(x)));
   const double f = x / p;

@@ -1,6 +1,8 @@
 // Colour range and page layout of a snapshot (see snapshot_options.h).
 #include "render/snapshot_options.h"
 
+#include "core/number_format.h"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -22,8 +24,8 @@ ColourRange resolve_range(const Scene& scene, const SnapshotOptions& o) {
   switch (o.range) {
     case RangeMode::Fixed:
       if (!std::isfinite(o.range_min) || !std::isfinite(o.range_max) || !(o.range_max > o.range_min)) {
-        throw ConfigError("fixed colour range [" + std::to_string(o.range_min) + ", " +
-                          std::to_string(o.range_max) + "] is invalid: give finite range_min < range_max");
+        throw ConfigError("fixed colour range [" + format_number(o.range_min, 6) + ", " +
+                          format_number(o.range_max, 6) + "] is invalid: give finite range_min < range_max");
       }
       return {o.range_min, o.range_max};
     case RangeMode::Symmetric:

@@ -1,6 +1,8 @@
 // VTK XML writers (see vtk_file.h).
 #include "render/vtk_file.h"
 
+#include "core/number_format.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -221,7 +223,7 @@ std::string pvd_text(const std::vector<PvdEntry>& entries) {
                   "  <Collection>\n";
   for (const auto& e : entries) {
     if (!std::isfinite(e.time)) throw ConfigError("PVD entry '" + e.file + "' has a non-finite time");
-    if (e.file.empty()) throw ConfigError("PVD entry at time " + std::to_string(e.time) + " has no file name");
+    if (e.file.empty()) throw ConfigError("PVD entry at time " + format_number(e.time, 6) + " has no file name");
     o += "    <DataSet timestep=\"";
     put(o, e.time);
     o += "\" group=\"\" part=\"" + std::to_string(e.part) + "\" file=\"" + xml_escape(e.file) + "\"/>\n";

@@ -2,6 +2,8 @@
 // sandwich_thermal_properties.h).
 #include "thermal/sandwich_thermal_properties.h"
 
+#include "core/number_format.h"
+
 #include <cmath>
 #include <string>
 
@@ -12,7 +14,7 @@ namespace {
 
 void check_positive(double v, const char* what) {
   if (!(std::isfinite(v) && v > 0.0)) {
-    throw ConfigError(std::string("sandwich thermal properties: ") + what + " = " + std::to_string(v) +
+    throw ConfigError(std::string("sandwich thermal properties: ") + what + " = " + format_number(v, 6) +
                       " must be positive and finite (SI units)");
   }
 }

@@ -1,6 +1,8 @@
 // Sun declination and Earth-Sun distance factor of a season (see season.h for the formulas and sources).
 #include "thermal/season.h"
 
+#include "core/number_format.h"
+
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -16,7 +18,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 void check_day(const Season& season) {
   if (season.kind == SeasonKind::DayOfYear &&
       !(std::isfinite(season.day_of_year) && season.day_of_year >= 1.0 && season.day_of_year < 366.0)) {
-    throw ConfigError("thermal season: day_of_year = " + std::to_string(season.day_of_year) +
+    throw ConfigError("thermal season: day_of_year = " + format_number(season.day_of_year, 6) +
                       " is outside [1, 366); give the day number of the year (1 = 1 January)");
   }
 }

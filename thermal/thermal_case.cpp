@@ -1,6 +1,8 @@
 // Boundary checks of a thermal load case (the rules are listed in thermal_case.h).
 #include "thermal/thermal_case.h"
 
+#include "core/number_format.h"
+
 #include <Eigen/Dense>
 #include <cmath>
 #include <numbers>
@@ -13,7 +15,7 @@ namespace {
 
 void check_positive(double v, const std::string& item, const std::string& what) {
   if (!(std::isfinite(v) && v > 0.0)) {
-    throw ConfigError(item + ": " + what + " = " + std::to_string(v) + " must be positive and finite");
+    throw ConfigError(item + ": " + what + " = " + format_number(v, 6) + " must be positive and finite");
   }
 }
 
@@ -33,7 +35,7 @@ void validate_plate(const PlateThermalSpec& p, std::size_t index) {
     const double len = p.normals.row(k).norm();
     if (!std::isfinite(len) || std::abs(len - 1.0) > 1e-6) {
       throw ConfigError(item + ", node " + std::to_string(k) + ": front-face normal has length " +
-                        std::to_string(len) + "; normals must be unit vectors (normalise them)");
+                        format_number(len, 6) + "; normals must be unit vectors (normalise them)");
     }
   }
   check_optics(p.front, item + " front face");
@@ -58,7 +60,7 @@ double box_equivalent_diameter(double side) { return 4.0 * side / std::numbers::
 
 void check_hour(double hour) {
   if (!(std::isfinite(hour) && hour >= 0.0 && hour < 24.0)) {
-    throw ConfigError("thermal case: hour = " + std::to_string(hour) +
+    throw ConfigError("thermal case: hour = " + format_number(hour, 6) +
                       " must be a local solar time in [0, 24) h");
   }
 }

@@ -1,6 +1,8 @@
 // Steady-state and periodic transient temperature fields of the reflector (models in thermal_solver.h).
 #include "thermal/thermal_solver.h"
 
+#include "core/number_format.h"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -16,7 +18,7 @@ namespace {
 
 ThermalField assemble_field(const ThermalCase& c, const ReflectorNetwork& rn, const Eigen::ArrayXd& t, double hour) {
   if (!t.allFinite()) {
-    throw SolverError("thermal solver: a temperature is not finite at hour " + std::to_string(hour));
+    throw SolverError("thermal solver: a temperature is not finite at hour " + format_number(hour, 6));
   }
   const Irradiance irr = irradiance_at(c, hour);
   ThermalField f;
@@ -159,7 +161,7 @@ ThermalDay transient_day(const ThermalCase& c, const std::vector<double>& sample
     }
   }
   if (!periodic) {
-    throw SolverError("thermal transient: not periodic to " + std::to_string(o.periodic_tolerance) + " K after " +
+    throw SolverError("thermal transient: not periodic to " + format_number(o.periodic_tolerance, 6) + " K after " +
                       std::to_string(o.max_periods) + " days; raise max_periods or the tolerance");
   }
   for (std::size_t s = 0; s < sample_hours.size(); ++s) {

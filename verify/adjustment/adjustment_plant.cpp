@@ -1,6 +1,8 @@
 // The truth plant seen by a shape controller (see adjustment_plant.h).
 #include "verify/adjustment/adjustment_plant.h"
 
+#include "core/number_format.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -122,7 +124,7 @@ namespace {
 void check_no_clamps(const bodies::StaticResult& r) {
   if (!r.clamps.empty()) {
     throw ModelError("adjustment: actuator " + r.clamps[0].actuator + " was commanded " +
-                     std::to_string(r.clamps[0].commanded) + " V, outside its range; the controller's limits "
+                     format_number(r.clamps[0].commanded, 6) + " V, outside its range; the controller's limits "
                      "should have prevented this");
   }
 }

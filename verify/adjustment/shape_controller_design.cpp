@@ -1,6 +1,8 @@
 // Designs of the shape controllers on an approximate Z and their loop radius on the truth (see the header).
 #include "verify/adjustment/shape_controller_design.h"
 
+#include "core/number_format.h"
+
 #include <Eigen/QR>
 #include <Eigen/SVD>
 #include <cmath>
@@ -103,7 +105,7 @@ DesignedController design_shape_controller(ControllerKind kind, const Eigen::Mat
         break;
       }
       if (!(settings.lqr_rho > 0) || !std::isfinite(settings.lqr_rho))
-        throw ConfigError("LQR: rho must be positive and finite, got " + std::to_string(settings.lqr_rho));
+        throw ConfigError("LQR: rho must be positive and finite, got " + format_number(settings.lqr_rho, 6));
       // Design in units where the largest singular value of Z is 1, so Q = I and R = rho I are O(1) and the
       // Riccati pencil is well scaled; u = u_n / s maps the normalised gain back to newtons.
       const double s = Eigen::JacobiSVD<Eigen::MatrixXd>(Z_model).singularValues()(0);

@@ -7,6 +7,8 @@
 #include <iostream>
 
 #include "core/error.h"
+
+#include "core/number_format.h"
 #include "core/spec_json.h"
 #include "render/snapshot_renderer.h"
 #include "verify/cli/cli_commands.h"
@@ -73,7 +75,7 @@ void add_render_command(CLI::App& root) {
       throw ConfigError(std::string("--camera: ") + e.what());
     }
     if (scale->count() > 0 && !(std::isfinite(opt->scale) && opt->scale >= 0)) {
-      throw ConfigError("--scale " + std::to_string(opt->scale) + ": the deformation scale must be a finite number >= 0");
+      throw ConfigError("--scale " + format_number(opt->scale, 6) + ": the deformation scale must be a finite number >= 0");
     }
     q.scale = scale->count() > 0 ? opt->scale : -1.0;
     parse_snapshot_range(opt->range, q);

@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "bodies/static_solver.h"
+
+#include "core/number_format.h"
 #include "core/error.h"
 #include "core/spec_json.h"
 #include "verify/cli/cli_commands.h"
@@ -153,7 +155,7 @@ void add_thermal_command(CLI::App& root) {
     const double t_thermal = std::chrono::duration<double>(clock::now() - t0).count();
     std::vector<bodies::ModelLoadCase> loads;
     for (const auto& f : day.steps) {
-      loads.push_back(thermal_load_case(model, f, stress_free, "hour_" + std::to_string(f.hour)));
+      loads.push_back(thermal_load_case(model, f, stress_free, "hour_" + format_number(f.hour, 6)));
     }
     bodies::TruthPlant plant(std::move(model));
     const auto& m = plant.model();

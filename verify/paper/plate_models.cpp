@@ -1,6 +1,8 @@
 // The paper's procedure on one plate (see plate_models.h).
 #include "verify/paper/plate_models.h"
 
+#include "core/number_format.h"
+
 #include <Eigen/LU>
 
 #include "bodies/linear_response.h"
@@ -72,7 +74,7 @@ Eigen::MatrixXd truth_response(bodies::StaticSolver& solver, const bodies::Struc
         actuator_load_case(model, actuators, scale * forces.col(c), definition, "forced case " + std::to_string(c + 1)));
     if (!r.clamps.empty()) {
       throw ModelError("forced case " + std::to_string(c + 1) + ": actuator " + r.clamps[0].actuator +
-                       " would need " + std::to_string(r.clamps[0].commanded) + " V, beyond its limits");
+                       " would need " + format_number(r.clamps[0].commanded, 6) + " V, beyond its limits");
     }
     Y.col(c) = actuator_node_normal_displacement(model, actuators, r.displacement) / scale;
   }

@@ -1,6 +1,8 @@
 // StructureModel + "thermal" section -> thermal::ThermalCase, and temperature field -> ModelLoadCase.
 #include "verify/thermal/thermal_load.h"
 
+#include "core/number_format.h"
+
 #include <Eigen/Geometry>
 #include <cmath>
 
@@ -155,12 +157,12 @@ bodies::ModelLoadCase orbital_load_case(const bodies::StructureModel& model, con
   const double t0 = stress_free_temperature(model, c);
   const auto day = thermal::transient_day(c, {hour});
   return thermal_load_case(model, day.steps.front(), t0,
-                           std::string(thermal::season_name(season.kind)) + "_" + std::to_string(hour) + "h");
+                           std::string(thermal::season_name(season.kind)) + "_" + format_number(hour, 6) + "h");
 }
 
 bodies::ModelLoadCase equinox_load_case(const bodies::StructureModel& model, double hour) {
   auto lc = orbital_load_case(model, thermal::Season{}, hour);
-  lc.name = "vernal_equinox_" + std::to_string(hour) + "h";
+  lc.name = "vernal_equinox_" + format_number(hour, 6) + "h";
   return lc;
 }
 
