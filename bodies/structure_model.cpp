@@ -115,74 +115,68 @@ double quad_area(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen
   return 0.5 * ((c - a).cross(d - b)).norm();
 }
 
-}  // namespace
-
-StructureModel build_structure_model(const StructureSpec& spec) {
-  check_structure_spec(spec);  // before anything is allocated
-  StructureModel m;
-  m.spec = spec;
-
-  // Plates: meshes, nodes, shells, edge conditions, lumped masses.
-  for (std::size_t k = 0; k < spec.plates.size(); ++k) {
-    const auto& p = spec.plates[k];
-    m.shell_sections.push_back(make_shell_section(spec.plate_materials.at(p.material)));
-    const auto& sec = m.shell_sections.back();
-    m.plate_meshes.push_back(mesh_plate(p, spec.surface));
-    const auto& mesh = m.plate_meshes.back();
-    std::vector<int> ids;
-    for (int i = 0; i < mesh.nodes.rows(); ++i) {
-      ModelNode n;
-      n.kind = ModelNode::Kind::Plate;
-      n.position = mesh.nodes.row(i).transpose();
-      n.owner = int(k);
-      n.label = p.name + "[" + std::to_string(i % (p.divisions_u + 1)) + "," + std::to_string(i / (p.divisions_u + 1)) + "]";
-      ids.push_back(int(m.nodes.size()));
-      m.nodes.push_back(n);
-    }
-    for (int e = 0; e < mesh.quads.rows(); ++e) {
-      ModelShell s;
-      s.plate = int(k);
-      for (int a = 0; a < 4; ++a) s.nodes[a] = ids[mesh.quads(e, a)];
-      const double area = quad_area(m.nodes[s.nodes[0]].position, m.nodes[s.nodes[1]].position,
-                                    m.nodes[s.nodes[2]].position, m.nodes[s.nodes[3]].position);
-      // Drilling inertia per unit area j_d = min(I_rot, k_d / omega_d^2): the drilling rotation is fictitious (its
-      // motion is the in-plane translations' and their kinetic energy is in the nodal masses), so it gets the
-      // inertia that puts its uncoupled frequency at kDrillingFrequencyHz, or the section's own when that is
-      // already higher. Element normal from the diagonals (the plane of a flat element).
-      const double kd = sec.drilling_stiffness_factor * sec.A(2, 2);
-      const double wd = 2 * M_PI * kDrillingFrequencyHz;
-      const double jd = std::min(sec.rotary_inertia, kd / (wd * wd));
-      const Eigen::Vector3d normal = ((m.nodes[s.nodes[2]].position - m.nodes[s.nodes[0]].position)
-                                          .cross(m.nodes[s.nodes[3]].position - m.nodes[s.nodes[1]].position))
-                                         .normalized();
-      for (int a = 0; a < 4; ++a) {
-        m.nodes[s.nodes[a]].mass += sec.areal_mass * area / 4;
-        m.nodes[s.nodes[a]].rotary_inertia += sec.rotary_inertia * area / 4;
-        m.nodes[s.nodes[a]].drilling_inertia_correction += (jd - sec.rotary_inertia) * area / 4 * normal * normal.transpose();
-      }
-      m.shells.push_back(s);
-    }
-    for (int e = 0; e < 4; ++e) {
-      if (p.edges[e] == EdgeCondition::Free) continue;
-      Fixity f;
-      f.translation = {true, true, true};
-      if (p.edges[e] == EdgeCondition::Clamped) {
-        f.rotation = {true, true, true};
-      } else {
-        const Eigen::Vector2d t = (p.corners[(e + 1) % 4] - p.corners[e]).normalized();
-        if (p.arc_edges[e] || (std::abs(t.x()) < 1 - 1e-12 && std::abs(t.y()) < 1 - 1e-12)) {
-          throw ConfigError("plates." + p.name + ".edges[" + std::to_string(e) +
-                            "]: a simply supported edge must be straight and parallel to x or y");
-        }
-        // Hard simple support: the rotation about the in-plane edge normal (t x z) is held.
-        f.rotation[std::abs(t.x()) > 0.5 ? 1 : 0] = true;
-      }
-      for (int i : edge_nodes(p.divisions_u, p.divisions_v, e)) m.nodes[ids[i]].fix |= f;
-    }
-    m.plate_nodes.push_back(ids);
+// Plate k: its mesh, nodes, MITC4 shells with their lumped masses and inertias, and its edge conditions.
+void add_plate(StructureModel& m, const StructureSpec& spec, std::size_t k) {
+  const auto& p = spec.plates[k];
+  m.shell_sections.push_back(make_shell_section(spec.plate_materials.at(p.material)));
+  const auto& sec = m.shell_sections.back();
+  m.plate_meshes.push_back(mesh_plate(p, spec.surface));
+  const auto& mesh = m.plate_meshes.back();
+  std::vector<int> ids;
+  for (int i = 0; i < mesh.nodes.rows(); ++i) {
+    ModelNode n;
+    n.kind = ModelNode::Kind::Plate;
+    n.position = mesh.nodes.row(i).transpose();
+    n.owner = int(k);
+    n.label = p.name + "[" + std::to_string(i % (p.divisions_u + 1)) + "," + std::to_string(i / (p.divisions_u + 1)) + "]";
+    ids.push_back(int(m.nodes.size()));
+    m.nodes.push_back(n);
   }
+  for (int e = 0; e < mesh.quads.rows(); ++e) {
+    ModelShell s;
+    s.plate = int(k);
+    for (int a = 0; a < 4; ++a) s.nodes[a] = ids[mesh.quads(e, a)];
+    const double area = quad_area(m.nodes[s.nodes[0]].position, m.nodes[s.nodes[1]].position,
+                                  m.nodes[s.nodes[2]].position, m.nodes[s.nodes[3]].position);
+    // Drilling inertia per unit area j_d = min(I_rot, k_d / omega_d^2): the drilling rotation is fictitious (its
+    // motion is the in-plane translations' and their kinetic energy is in the nodal masses), so it gets the
+    // inertia that puts its uncoupled frequency at kDrillingFrequencyHz, or the section's own when that is
+    // already higher. Element normal from the diagonals (the plane of a flat element).
+    const double kd = sec.drilling_stiffness_factor * sec.A(2, 2);
+    const double wd = 2 * M_PI * kDrillingFrequencyHz;
+    const double jd = std::min(sec.rotary_inertia, kd / (wd * wd));
+    const Eigen::Vector3d normal = ((m.nodes[s.nodes[2]].position - m.nodes[s.nodes[0]].position)
+                                        .cross(m.nodes[s.nodes[3]].position - m.nodes[s.nodes[1]].position))
+                                       .normalized();
+    for (int a = 0; a < 4; ++a) {
+      m.nodes[s.nodes[a]].mass += sec.areal_mass * area / 4;
+      m.nodes[s.nodes[a]].rotary_inertia += sec.rotary_inertia * area / 4;
+      m.nodes[s.nodes[a]].drilling_inertia_correction += (jd - sec.rotary_inertia) * area / 4 * normal * normal.transpose();
+    }
+    m.shells.push_back(s);
+  }
+  for (int e = 0; e < 4; ++e) {
+    if (p.edges[e] == EdgeCondition::Free) continue;
+    Fixity f;
+    f.translation = {true, true, true};
+    if (p.edges[e] == EdgeCondition::Clamped) {
+      f.rotation = {true, true, true};
+    } else {
+      const Eigen::Vector2d t = (p.corners[(e + 1) % 4] - p.corners[e]).normalized();
+      if (p.arc_edges[e] || (std::abs(t.x()) < 1 - 1e-12 && std::abs(t.y()) < 1 - 1e-12)) {
+        throw ConfigError("plates." + p.name + ".edges[" + std::to_string(e) +
+                          "]: a simply supported edge must be straight and parallel to x or y");
+      }
+      // Hard simple support: the rotation about the in-plane edge normal (t x z) is held.
+      f.rotation[std::abs(t.x()) > 0.5 ? 1 : 0] = true;
+    }
+    for (int i : edge_nodes(p.divisions_u, p.divisions_v, e)) m.nodes[ids[i]].fix |= f;
+  }
+  m.plate_nodes.push_back(ids);
+}
 
-  // Supports on the reflector.
+// The description's supports on the reflector: every node within the radius, or the nearest node.
+void add_supports(StructureModel& m, const StructureSpec& spec) {
   for (const auto& s : spec.supports) {
     if (s.radius > 0) {
       const int k = m.plate_index(s.point.plate);
@@ -202,53 +196,60 @@ StructureModel build_structure_model(const StructureSpec& spec) {
     }
   }
 
-  // Beam sections, one per beam material in use.
-  auto section_index = [&](const std::string& material) {
-    for (std::size_t i = 0; i < m.beam_section_names.size(); ++i) {
-      if (m.beam_section_names[i] == material) return int(i);
-    }
-    m.beam_section_names.push_back(material);
-    m.beam_sections.push_back(make_beam_section(spec.beam_materials.at(material)));
-    return int(m.beam_sections.size()) - 1;
-  };
-  auto add_beam_line = [&](int n0, int n1, int elements, int section, bool truss, int member, int owner,
-                           const Eigen::Vector3d& up_hint) {
-    const Eigen::Vector3d a = m.nodes[n0].position, b = m.nodes[n1].position;
-    const Eigen::Vector3d axis = (b - a).normalized();
-    Eigen::Vector3d up = up_hint;
-    // A member along the default up (+z): its section's y axis goes along x, or y for a member along x.
-    if (axis.cross(up.normalized()).norm() < 1e-3) {
-      up = std::abs(axis.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-    }
-    const auto& sec = m.beam_sections[section];
-    int prev = n0;
-    for (int e = 0; e < elements; ++e) {
-      int next = n1;
-      if (e + 1 < elements) {
-        ModelNode n;
-        n.kind = truss ? ModelNode::Kind::Truss : ModelNode::Kind::Beam;
-        n.position = a + (b - a) * double(e + 1) / elements;
-        n.owner = owner;
-        n.label = (truss ? spec.truss_members[member].name : spec.beams[member].name) + "#" + std::to_string(e + 1);
-        next = int(m.nodes.size());
-        m.nodes.push_back(n);
-      }
-      ModelBeam be;
-      be.nodes = {prev, next};
-      be.section = section;
-      be.up = up;
-      be.truss = truss;
-      be.member = member;
-      const double L = (m.nodes[next].position - m.nodes[prev].position).norm();
-      for (int id : be.nodes) {
-        m.nodes[id].mass += sec.rho * sec.A * L / 2;
-        m.nodes[id].rotary_inertia += sec.rho * 0.5 * (sec.Iy + sec.Iz) * L / 2;
-      }
-      m.beams.push_back(be);
-      prev = next;
-    }
-  };
+}
 
+// The index of the beam section of `material`, made on first use (one section per beam material in use).
+int beam_section_index(StructureModel& m, const StructureSpec& spec, const std::string& material) {
+  for (std::size_t i = 0; i < m.beam_section_names.size(); ++i) {
+    if (m.beam_section_names[i] == material) return int(i);
+  }
+  m.beam_section_names.push_back(material);
+  m.beam_sections.push_back(make_beam_section(spec.beam_materials.at(material)));
+  return int(m.beam_sections.size()) - 1;
+}
+
+// A straight member from node n0 to n1 in `elements` Timoshenko elements (new nodes between), with the lumped
+// masses and inertias of its length.
+void add_beam_line(StructureModel& m, const StructureSpec& spec, int n0, int n1, int elements, int section, bool truss,
+                   int member, int owner, const Eigen::Vector3d& up_hint) {
+  const Eigen::Vector3d a = m.nodes[n0].position, b = m.nodes[n1].position;
+  const Eigen::Vector3d axis = (b - a).normalized();
+  Eigen::Vector3d up = up_hint;
+  // A member along the default up (+z): its section's y axis goes along x, or y for a member along x.
+  if (axis.cross(up.normalized()).norm() < 1e-3) {
+    up = std::abs(axis.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  }
+  const auto& sec = m.beam_sections[section];
+  int prev = n0;
+  for (int e = 0; e < elements; ++e) {
+    int next = n1;
+    if (e + 1 < elements) {
+      ModelNode n;
+      n.kind = truss ? ModelNode::Kind::Truss : ModelNode::Kind::Beam;
+      n.position = a + (b - a) * double(e + 1) / elements;
+      n.owner = owner;
+      n.label = (truss ? spec.truss_members[member].name : spec.beams[member].name) + "#" + std::to_string(e + 1);
+      next = int(m.nodes.size());
+      m.nodes.push_back(n);
+    }
+    ModelBeam be;
+    be.nodes = {prev, next};
+    be.section = section;
+    be.up = up;
+    be.truss = truss;
+    be.member = member;
+    const double L = (m.nodes[next].position - m.nodes[prev].position).norm();
+    for (int id : be.nodes) {
+      m.nodes[id].mass += sec.rho * sec.A * L / 2;
+      m.nodes[id].rotary_inertia += sec.rho * 0.5 * (sec.Iy + sec.Iz) * L / 2;
+    }
+    m.beams.push_back(be);
+    prev = next;
+  }
+}
+
+// The truss: its named nodes, then its members as beam lines.
+void add_truss(StructureModel& m, const StructureSpec& spec) {
   for (const auto& t : spec.truss_nodes) {
     ModelNode n;
     n.kind = ModelNode::Kind::Truss;
@@ -264,8 +265,12 @@ StructureModel build_structure_model(const StructureSpec& spec) {
     if ((m.nodes[a].position - m.nodes[b].position).norm() <= 0) {
       throw ConfigError("truss.members." + tm.name + ": its two nodes coincide");
     }
-    add_beam_line(a, b, tm.elements, section_index(tm.material), true, int(i), -1, Eigen::Vector3d::UnitZ());
+    add_beam_line(m, spec, a, b, tm.elements, beam_section_index(m, spec, tm.material), true, int(i), -1, Eigen::Vector3d::UnitZ());
   }
+}
+
+// The free-standing beams: two end nodes each, then the beam line between them.
+void add_beams(StructureModel& m, const StructureSpec& spec) {
   for (std::size_t i = 0; i < spec.beams.size(); ++i) {
     const auto& bs = spec.beams[i];
     ModelNode n0, n1;
@@ -282,9 +287,13 @@ StructureModel build_structure_model(const StructureSpec& spec) {
     const int b = int(m.nodes.size());
     m.nodes.push_back(n1);
     m.beam_end_nodes.push_back({a, b});
-    add_beam_line(a, b, bs.elements, section_index(bs.material), false, int(i), int(i), bs.up);
+    add_beam_line(m, spec, a, b, bs.elements, beam_section_index(m, spec, bs.material), false, int(i), int(i), bs.up);
   }
 
+}
+
+// The piezo stacks (reflector node to truss node), the mounts and the probes.
+void add_actuators_mounts_probes(StructureModel& m, const StructureSpec& spec) {
   for (const auto& a : spec.actuators) {
     ModelActuator act;
     act.name = a.name;
@@ -328,8 +337,10 @@ StructureModel build_structure_model(const StructureSpec& spec) {
     }
     m.probes.push_back(pr);
   }
+}
 
-  // Every node must belong to an element: an isolated node would be a free body with no stiffness.
+// Every node must belong to an element: an isolated node would be a free body with no stiffness.
+void check_every_node_connected(const StructureModel& m) {
   std::vector<int> used(m.nodes.size(), 0);
   for (const auto& s : m.shells) for (int id : s.nodes) used[id] = 1;
   for (const auto& b : m.beams) for (int id : b.nodes) used[id] = 1;
@@ -339,6 +350,20 @@ StructureModel build_structure_model(const StructureSpec& spec) {
                         "member or remove it");
     }
   }
+}
+
+}  // namespace
+
+StructureModel build_structure_model(const StructureSpec& spec) {
+  check_structure_spec(spec);  // before anything is allocated
+  StructureModel m;
+  m.spec = spec;
+  for (std::size_t k = 0; k < spec.plates.size(); ++k) add_plate(m, spec, k);
+  add_supports(m, spec);
+  add_truss(m, spec);
+  add_beams(m, spec);
+  add_actuators_mounts_probes(m, spec);
+  check_every_node_connected(m);
   check_structure_model(m);
   return m;
 }

@@ -44,6 +44,7 @@ add_library(rtb_verify
   surface/panel_best_fit.cpp
   adjustment/shape_controller_design.cpp
   adjustment/adjustment_campaign.cpp
+  adjustment/model_key.cpp
   report/report_adjustment.cpp
   paper/plate_comparison.cpp
   surface/surface_error_json.cpp

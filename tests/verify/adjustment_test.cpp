@@ -21,6 +21,7 @@
 #include "core/rms.h"
 #include "verify/adjustment/adjustment_campaign.h"
 #include "verify/adjustment/adjustment_loop.h"
+#include "verify/adjustment/model_key.h"
 #include "verify/paper/paper_data.h"
 #include "verify/surface/ruze_loss.h"
 #include "verify/adjustment/shape_controller_design.h"
@@ -357,6 +358,16 @@ TEST(AdjustmentNodal, CampaignReportsThePrintedGainsRadiusAndRefusesADivergentLo
   o.table3_gain = false;
   EXPECT_THROW(check_model_key("table2"), ConfigError);
   EXPECT_NO_THROW(check_model_key("table1"));
+  // Every model key is its own text's parse (one to/from-string pair at the boundary), and an unknown key is
+  // refused naming the accepted ones.
+  for (ModelKey k : all_model_keys()) EXPECT_EQ(parse_model_key(std::string(model_key_name(k))), k);
+  EXPECT_EQ(model_key_names().size(), all_model_keys().size());
+  try {
+    parse_model_key("table2");
+    ADD_FAILURE() << "table2 should be refused";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("modal_residual, measured or table1"), std::string::npos) << e.what();
+  }
   EXPECT_THROW(parse_actuation("stacks"), ConfigError);
   EXPECT_THROW(parse_lqr_weights("papers"), ConfigError);
   EXPECT_EQ(actuation_key(parse_actuation("nodal")), "nodal");

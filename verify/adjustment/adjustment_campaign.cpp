@@ -1,6 +1,8 @@
 // The adjustment campaign: influence, models, designs and loops per actuator set (see adjustment_campaign.h).
 #include "verify/adjustment/adjustment_campaign.h"
 
+#include "verify/adjustment/model_key.h"
+
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -24,12 +26,7 @@ std::string pct(double before, double after) {
 
 }  // namespace
 
-void check_model_key(const std::string& key) {
-  if (key != "paper" && key != "modal" && key != "modal_pair" && key != "modal_residual" && key != "measured" &&
-      key != "table1")
-    throw ConfigError("model '" + key +
-                      "' is not known (use paper, modal, modal_pair, modal_residual, measured or table1)");
-}
+void check_model_key(const std::string& key) { parse_model_key(key); }
 
 namespace {
 
@@ -94,9 +91,9 @@ MeasuredInfluence AdjustmentCampaign::influence(const AdjustmentSet& set, Actuat
 
 Eigen::MatrixXd AdjustmentCampaign::model_z(const AdjustmentSet& set, const std::string& model, int mode_count,
                                             ActuatorLoad actuation) {
-  check_model_key(model);
-  if (model == "measured") return influence(set, actuation).sensors;
-  if (model == "table1") {
+  const ModelKey key = parse_model_key(model);
+  if (key == ModelKey::Measured) return influence(set, actuation).sensors;
+  if (key == ModelKey::Table1) {
     check_paper_set(set, "model table1 (Table 1's printed Z, um/N)");
     return paper_controller_data().Z / kPaperUmPerM;
   }
@@ -108,11 +105,11 @@ Eigen::MatrixXd AdjustmentCampaign::model_z(const AdjustmentSet& set, const std:
   for (int p : set.plates) {
     const std::string& name = m.spec.plates[p].name;
     const auto& pm = measured_->plate_models(plant_, solver_, name, mode_count);
-    const Eigen::MatrixXd& Zp = model == "paper"        ? pm.paper.Z
-                                : model == "modal"      ? pm.modal.Z
-                                : model == "modal_pair" ? pm.modal_pair
-                                : nodal                 ? pm.modal_residual_nodal
-                                                        : pm.modal_residual;
+    const Eigen::MatrixXd& Zp = key == ModelKey::Paper       ? pm.paper.Z
+                                : key == ModelKey::Modal     ? pm.modal.Z
+                                : key == ModelKey::ModalPair ? pm.modal_pair
+                                : nodal                      ? pm.modal_residual_nodal
+                                                             : pm.modal_residual;
     const Eigen::Index n = Zp.rows();
     if (at + n > S) throw ModelError("adjustment: plate models of " + set.label + " have more actuators than the set");
     Z.block(at, at, n, n) = Zp;

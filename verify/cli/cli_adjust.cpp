@@ -15,6 +15,7 @@
 #include "verify/adjustment/adjustment_campaign.h"
 #include "verify/cli/cli_commands.h"
 #include "verify/cli/cli_options.h"
+#include "verify/adjustment/model_key.h"
 #include "verify/thermal/thermal_load.h"
 
 namespace rtb::verify {
@@ -75,7 +76,7 @@ void add_adjust_command(CLI::App& root) {
   cmd->add_option("--model", o->model,
                   "Approximate model the controller is designed on: paper | modal | modal_pair | modal_residual | measured | "
                   "table1 (the paper's printed Z, 8-actuator plates only)")
-      ->check(CLI::IsMember({"paper", "modal", "modal_pair", "modal_residual", "measured", "table1"}));
+      ->check(CLI::IsMember(model_key_names()));
   cmd->add_option("--actuation", o->actuation,
                   "stack (drive the piezo stacks, default) | nodal (the paper's check: normal forces at the sensor nodes, "
                   "stacks at their bias, no stroke limit)")
