@@ -213,37 +213,12 @@ struct TruthPlant::Impl {
     }
     return energy;
   }
-};
 
-namespace {
-
-class ElementForces : public SimTK::Force::Custom::Implementation {
- public:
-  explicit ElementForces(const TruthPlant::Impl* plant) : plant_(plant) {}
-  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
-                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
-    plant_->evaluate(s, &bodyForces);
-  }
-  SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override { return plant_->evaluate(s, nullptr); }
-
- private:
-  const TruthPlant::Impl* plant_;
-};
-
-}  // namespace
-
-TruthPlant::TruthPlant(StructureModel model) : impl_(std::make_unique<Impl>()) {
-  auto& I = *impl_;
-  I.model = std::move(model);
-  I.matter.setShowDefaultGeometry(false);
-  const int nn = int(I.model.nodes.size());
-  I.node_body.assign(nn, SimTK::MobilizedBodyIndex());
-  std::vector<std::vector<SimTK::MobilizedBodyIndex>> chains(nn);
-  I.chain_frames.assign(nn, {});
-  const SimTK::Body::Rigid massless(SimTK::MassProperties(0, SimTK::Vec3(0), SimTK::Inertia(0)));
-  for (int n = 0; n < nn; ++n) {
-    const auto& node = I.model.nodes[n];
-    if (node.fix.all()) continue;
+  // Node n's mobilizers from Ground: one Free joint for a free node, otherwise sliders (or a Translation) for its
+  // free translations and a Ball, Universal or Pin for its free rotations, massless bodies between, the node's
+  // lumped mass and inertia on the last body. `chain` receives the mobilized bodies in order.
+  void add_node_chain(int n, const SimTK::Body::Rigid& massless, std::vector<SimTK::MobilizedBodyIndex>& chain) {
+    const auto& node = model.nodes[n];
     // Lumped mass and rotary inertia; a massless structure (density 0, statics only) gets a token mass so that
     // Simbody's articulated inertias stay regular. It does not enter statics.
     const double m = std::max(node.mass, 1e-9);
@@ -258,15 +233,14 @@ TruthPlant::TruthPlant(StructureModel model) : impl_(std::make_unique<Impl>()) {
     }
     const SimTK::Body::Rigid body(SimTK::MassProperties(m, SimTK::Vec3(0), SimTK::Inertia(Js)));
     const SimTK::Vec3 p = to_simtk(node.position);
-    auto& frames = I.chain_frames[n];
+    auto& frames = chain_frames[n];
     std::vector<int> ft, fr;
     for (int a = 0; a < 3; ++a) {
       if (!node.fix.translation[a]) ft.push_back(a);
       if (!node.fix.rotation[a]) fr.push_back(a);
     }
-    SimTK::MobilizedBody parent = I.matter.Ground();
+    SimTK::MobilizedBody parent = matter.Ground();
     SimTK::Vec3 offset = p;  // where the next mobilizer's F frame sits in its parent
-    auto& chain = chains[n];
     if (ft.size() == 3 && fr.size() == 3) {
       SimTK::MobilizedBody::Free mb(parent, SimTK::Transform(p), body, SimTK::Transform());
       chain.push_back(mb.getMobilizedBodyIndex());
@@ -309,7 +283,76 @@ TruthPlant::TruthPlant(StructureModel model) : impl_(std::make_unique<Impl>()) {
         frames.emplace_back(chain.back(), Rf);
       }
     }
-    I.node_body[n] = chain.back();
+  }
+
+  // Mobility ranges per node; each chain hangs from Ground, so its mobilities are contiguous.
+  void index_mobilities(const std::vector<std::vector<SimTK::MobilizedBodyIndex>>& chains) {
+    const int nn = int(model.nodes.size());
+    node_u0.assign(nn, 0);
+    node_nu.assign(nn, 0);
+    u_node.assign(nu, -1);
+    for (int n = 0; n < nn; ++n) {
+      if (chains[n].empty()) continue;
+      const auto& first = matter.getMobilizedBody(chains[n].front());
+      node_u0[n] = int(first.getFirstUIndex(state));
+      int count = 0;
+      for (auto mbx : chains[n]) count += matter.getMobilizedBody(mbx).getNumU(state);
+      node_nu[n] = count;
+      for (int k = 0; k < count; ++k) u_node[node_u0[n] + k] = n;
+    }
+  }
+
+  // Node Jacobians from Simbody: set local mobility k of every node at once (the chains do not interact).
+  void measure_node_jacobians() {
+    const int nn = int(model.nodes.size());
+    node_J.assign(nn, Eigen::Matrix<double, 6, Eigen::Dynamic>());
+    for (int n = 0; n < nn; ++n) node_J[n].setZero(6, node_nu[n]);
+    for_each_local_mobility([&](int k, const SimTK::Vector& u) {
+      SimTK::Vector_<SimTK::SpatialVec> V;
+      matter.multiplyBySystemJacobian(state, u, V);
+      for (int n = 0; n < nn; ++n) {
+        if (node_nu[n] <= k) continue;
+        const auto& v = V[node_body[n]];
+        for (int i = 0; i < 3; ++i) {
+          node_J[n](i, k) = v[0][i];
+          node_J[n](3 + i, k) = v[1][i];
+        }
+      }
+    });
+  }
+
+};
+
+namespace {
+
+class ElementForces : public SimTK::Force::Custom::Implementation {
+ public:
+  explicit ElementForces(const TruthPlant::Impl* plant) : plant_(plant) {}
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
+    plant_->evaluate(s, &bodyForces);
+  }
+  SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override { return plant_->evaluate(s, nullptr); }
+
+ private:
+  const TruthPlant::Impl* plant_;
+};
+
+}  // namespace
+
+TruthPlant::TruthPlant(StructureModel model) : impl_(std::make_unique<Impl>()) {
+  auto& I = *impl_;
+  I.model = std::move(model);
+  I.matter.setShowDefaultGeometry(false);
+  const int nn = int(I.model.nodes.size());
+  I.node_body.assign(nn, SimTK::MobilizedBodyIndex());
+  std::vector<std::vector<SimTK::MobilizedBodyIndex>> chains(nn);
+  I.chain_frames.assign(nn, {});
+  const SimTK::Body::Rigid massless(SimTK::MassProperties(0, SimTK::Vec3(0), SimTK::Inertia(0)));
+  for (int n = 0; n < nn; ++n) {
+    if (I.model.nodes[n].fix.all()) continue;
+    I.add_node_chain(n, massless, chains[n]);
+    I.node_body[n] = chains[n].back();
   }
   SimTK::Force::Custom(I.forces, new ElementForces(impl_.get()));
   I.system.setUseUniformBackground(true);
@@ -317,35 +360,8 @@ TruthPlant::TruthPlant(StructureModel model) : impl_(std::make_unique<Impl>()) {
   I.system.realizeModel(I.state);
   I.system.realize(I.state, SimTK::Stage::Position);
   I.nu = I.state.getNU();
-
-  // Mobility ranges per node; each chain hangs from Ground, so its mobilities are contiguous.
-  I.node_u0.assign(nn, 0);
-  I.node_nu.assign(nn, 0);
-  I.u_node.assign(I.nu, -1);
-  for (int n = 0; n < nn; ++n) {
-    if (chains[n].empty()) continue;
-    const auto& first = I.matter.getMobilizedBody(chains[n].front());
-    I.node_u0[n] = int(first.getFirstUIndex(I.state));
-    int count = 0;
-    for (auto mbx : chains[n]) count += I.matter.getMobilizedBody(mbx).getNumU(I.state);
-    I.node_nu[n] = count;
-    for (int k = 0; k < count; ++k) I.u_node[I.node_u0[n] + k] = n;
-  }
-  // Node Jacobians from Simbody: set local mobility k of every node at once (the chains do not interact).
-  I.node_J.assign(nn, Eigen::Matrix<double, 6, Eigen::Dynamic>());
-  for (int n = 0; n < nn; ++n) I.node_J[n].setZero(6, I.node_nu[n]);
-  I.for_each_local_mobility([&](int k, const SimTK::Vector& u) {
-    SimTK::Vector_<SimTK::SpatialVec> V;
-    I.matter.multiplyBySystemJacobian(I.state, u, V);
-    for (int n = 0; n < nn; ++n) {
-      if (I.node_nu[n] <= k) continue;
-      const auto& v = V[I.node_body[n]];
-      for (int i = 0; i < 3; ++i) {
-        I.node_J[n](i, k) = v[0][i];
-        I.node_J[n](3 + i, k) = v[1][i];
-      }
-    }
-  });
+  I.index_mobilities(chains);
+  I.measure_node_jacobians();
   I.voltage.resize(int(I.model.actuators.size()));
   for (int a = 0; a < I.voltage.size(); ++a) I.voltage[a] = I.model.actuators[a].piezo.bias;
 }
