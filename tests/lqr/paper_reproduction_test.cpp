@@ -8,6 +8,7 @@
 #include <Eigen/LU>
 #include <cmath>
 #include <filesystem>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -45,8 +46,12 @@ Eigen::MatrixXd cost_of_gain(const Eigen::MatrixXd& Z, const Eigen::MatrixXd& Q,
 }
 
 TEST(LqrPaperReproduction, ShippedDataMatchesPaperDataJsonWhenPresent) {
-  const fs::path json = fs::path(RTB_SOURCE_DIR) / "../shared/paper/paper-data.json";
-  if (!fs::exists(json)) GTEST_SKIP() << "no " << json << " (the project works without ../shared)";
+  // The paper's tables as machine-readable JSON (Tian et al., Sensors 16(10) 1632, 2016, Tables 1 and 3; see
+  // docs/references.md) are not part of the project: give their file in RTB_PAPER_DATA_JSON to check that the
+  // shipped examples/paper_lower_left/ CSVs transcribe them.
+  const char* env = std::getenv("RTB_PAPER_DATA_JSON");
+  if (!env || !fs::exists(env)) GTEST_SKIP() << "RTB_PAPER_DATA_JSON does not name the paper's data file";
+  const fs::path json = env;
   std::ifstream in(json);
   const auto d = nlohmann::json::parse(in);
   const Paper p;
