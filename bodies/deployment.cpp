@@ -671,6 +671,143 @@ void sweep_check(const StructureSpec& spec, const std::vector<SurfaceMesh>& depl
   }
 }
 
+// The wings on the bus: per hinge a pin with its drive spring, damper and end stops, its compliant latch and, for
+// flexible wings, the modal bodies on the wing's interface body.
+void add_hinges(SimTK::GeneralForceSubsystem& forces, SimTK::MobilizedBody& bus, const std::vector<HingeData>& hinges,
+                bool flexible, double damping_ratio, std::vector<SimTK::MobilizedBody::Pin>& pins,
+                DissipationSources& sources, std::vector<ModalChain>& chains) {
+  for (size_t i = 0; i < hinges.size(); ++i) {
+    const auto& h = hinges[i];
+    const SimTK::Rotation RF(SimTK::UnitVec3(vec(h.axis)), SimTK::ZAxis);
+    const RigidMassProperties body_mass = flexible ? combine(h.wing->carrier, h.hardware) : h.mass;
+    SimTK::Body::Rigid body(mass_about(body_mass, h.point));
+    pins.emplace_back(bus, SimTK::Transform(RF, vec(h.point)), body, SimTK::Transform(RF, SimTK::Vec3(0)));
+    const auto& d = h.drive;
+    SimTK::Force::MobilityLinearSpring(forces, pins.back(), SimTK::MobilizerQIndex(0), d.stiffness, h.q0());
+    if (d.damping > 0) SimTK::Force::MobilityLinearDamper(forces, pins.back(), SimTK::MobilizerUIndex(0), d.damping);
+    SimTK::Force::MobilityLinearStop(forces, pins.back(), SimTK::MobilizerQIndex(0), d.stop_stiffness,
+                                     d.stop_dissipation, h.stop_low(), h.stop_high());
+    if (h.compliant()) {
+      auto* latch = new CompliantLatch(forces, &h, pins.back());
+      SimTK::Force::Custom(forces, latch);
+      sources.latches[i] = latch;
+    }
+    if (flexible) chains[i] = add_modal_bodies(forces, pins.back(), h, damping_ratio, &sources.modal);
+  }
+}
+
+// The energy each compliant latch removes: its contact dissipation alone, integrated alongside the motion (null
+// for a hinge without a compliant latch).
+std::vector<std::unique_ptr<SimTK::Measure::Integrate>> latch_dissipation(
+    SimTK::SimbodyMatterSubsystem& matter, const std::vector<HingeData>& hinges, const DissipationSources& sources,
+    const std::vector<SimTK::MobilizedBody::Pin>& pins) {
+  std::vector<std::unique_ptr<SimTK::Measure::Integrate>> out(hinges.size());
+  for (size_t i = 0; i < hinges.size(); ++i) {
+    if (!sources.latches[i]) continue;
+    const HingeData* h = &hinges[i];
+    const CompliantLatch* latch = sources.latches[i];
+    const SimTK::MobilizedBody::Pin pin = pins[i];
+    DissipationPower p(matter, [h, latch, pin](const SimTK::State& st) {
+      double c = 0;
+      const double q = pin.getOneQ(st, 0), u = pin.getOneU(st, 0);
+      return -(h->latch_force(q, u, latch->engaged(st), &c) - c) * u;
+    });
+    out[i] = std::make_unique<SimTK::Measure::Integrate>(matter, p, SimTK::Measure::Zero());
+  }
+  return out;
+}
+
+// The events of every hinge: a compliant latch's engagement or a rigid latch's lock (with `latches`) and the
+// release of a held wing; the latch times and losses go to `log`.
+void add_hinge_events(SimTK::MultibodySystem& system, const std::vector<SimTK::MobilizedBody::Pin>& pins,
+                      const std::vector<HingeData>& hinges, const DissipationSources& sources, bool latches,
+                      LatchLog* log) {
+  const size_t nh = hinges.size();
+  log->time.assign(nh, -1.0);
+  log->impulse.assign(nh, 0.0);
+  log->energy_loss.assign(nh, 0.0);
+  log->rate.assign(nh, 0.0);
+  for (size_t i = 0; i < nh; ++i) {
+    if (latches && hinges[i].compliant()) {
+      system.addEventHandler(new EngageHandler(sources.latches[i], pins[i], static_cast<int>(i), hinges[i].q_latch(), log));
+    } else if (latches && hinges[i].drive.latch) {
+      system.addEventHandler(new LatchHandler(system, pins, static_cast<int>(i), hinges[i].q_latch(), log));
+    }
+    if (hinges[i].drive.release_time > 0) {
+      system.addEventHandler(new ReleaseHandler(pins[i], hinges[i].drive.release_time));
+    }
+  }
+}
+
+// The stowed start: every wing at its stowed angle (locked there until its release time), the modal bodies of
+// flexible wings at the given initial modal coordinates.
+void set_stowed_state(SimTK::State& s, const std::vector<SimTK::MobilizedBody::Pin>& pins,
+                      const std::vector<HingeData>& hinges, const std::vector<ModalChain>& chains, bool flexible,
+                      const std::vector<Eigen::VectorXd>& initial_modal) {
+  for (size_t i = 0; i < hinges.size(); ++i) {
+    pins[i].setOneQ(s, 0, hinges[i].q_stowed());
+    if (hinges[i].drive.release_time > 0) pins[i].lockAt(s, hinges[i].q_stowed());
+    if (flexible && i < initial_modal.size()) {
+      const auto& eta = initial_modal[i];
+      for (Eigen::Index k = 0; k < eta.size() && k < chains[i].scale.size(); ++k) {
+        chains[i].bodies[k].setOneQ(s, 0, eta(k) / chains[i].scale(k));
+      }
+    }
+  }
+}
+
+// The hinges' fixed records (name, plate, target and latch angles) before the first sample.
+std::vector<DeployedHinge> hinge_records(const std::vector<HingeData>& hinges) {
+  std::vector<DeployedHinge> out;
+  for (const auto& h : hinges) {
+    DeployedHinge d;
+    d.name = h.hinge.name;
+    d.plate = h.hinge.moving_plate;
+    d.target_angle = h.hinge.deployed_angle;
+    d.latch_angle = h.hinge.deployed_angle + h.drive.latch_offset;
+    d.release_time = h.drive.release_time;
+    d.latch_arm = h.drive.latch_arm;
+    d.compliant_latch = h.compliant();
+    out.push_back(d);
+  }
+  return out;
+}
+
+// Plate poses: a body frame X_GB maps body coordinates to ground. The bus frame is the antenna frame at t = 0; a
+// wing body's frame sits on its hinge point with the antenna frame's orientation when deployed (its mass properties
+// are taken about the hinge point), so x = R_GB (x_deployed - point) + p_GB.
+std::vector<RigidPose> plate_poses(const SimTK::State& st, const SimTK::MobilizedBody& bus,
+                                   const std::vector<SimTK::MobilizedBody::Pin>& pins,
+                                   const std::vector<HingeData>& hinges, size_t plates) {
+  std::vector<RigidPose> poses(plates, pose_of(bus.getBodyTransform(st), Eigen::Vector3d::Zero()));
+  for (size_t i = 0; i < hinges.size(); ++i) poses[hinges[i].plate] = pose_of(pins[i].getBodyTransform(st), hinges[i].point);
+  return poses;
+}
+
+// Steps `ts` to `end_time` in report intervals, calling `sample` after each and `progress` about once per simulated
+// second; SolverError when the integrator stops before an interval's end.
+template <class Sample>
+void step_to_end(SimTK::TimeStepper& ts, const SimTK::Integrator& integ, double end_time, double interval,
+                 const std::function<void(double)>& progress, Sample&& sample) {
+  const int steps = static_cast<int>(std::ceil(end_time / interval - 1e-9));
+  double next_progress = 1.0;
+  for (int k = 1; k <= steps; ++k) {
+    const double t = std::min(end_time, k * interval);
+    const auto status = ts.stepTo(t);
+    if (status == SimTK::Integrator::InvalidSuccessfulStepStatus || integ.isSimulationOver()) {
+      if (ts.getState().getTime() < t - 1e-12) {
+        throw SolverError("deployment: the integrator stopped at t = " + format_number(ts.getState().getTime(), 6) +
+                          " s: " + integ.getTerminationReasonString(integ.getTerminationReason()));
+      }
+    }
+    sample(ts.getState());
+    if (progress && t >= next_progress) {
+      progress(t);
+      next_progress += 1.0;
+    }
+  }
+}
+
 }  // namespace
 
 DeploymentResult DeploymentModel::run(const DeploymentOptions& opt) const {
@@ -693,85 +830,23 @@ DeploymentResult DeploymentModel::run(const DeploymentOptions& opt) const {
   sources.pins = &pins;
   sources.latches.assign(nh, nullptr);
   std::vector<ModalChain> chains(nh);
-  for (size_t i = 0; i < nh; ++i) {
-    const auto& h = m.hinges[i];
-    const SimTK::Rotation RF(SimTK::UnitVec3(vec(h.axis)), SimTK::ZAxis);
-    const RigidMassProperties body_mass = flexible ? combine(h.wing->carrier, h.hardware) : h.mass;
-    SimTK::Body::Rigid body(mass_about(body_mass, h.point));
-    pins.emplace_back(bus, SimTK::Transform(RF, vec(h.point)), body, SimTK::Transform(RF, SimTK::Vec3(0)));
-    const auto& d = h.drive;
-    SimTK::Force::MobilityLinearSpring(forces, pins.back(), SimTK::MobilizerQIndex(0), d.stiffness, h.q0());
-    if (d.damping > 0) SimTK::Force::MobilityLinearDamper(forces, pins.back(), SimTK::MobilizerUIndex(0), d.damping);
-    SimTK::Force::MobilityLinearStop(forces, pins.back(), SimTK::MobilizerQIndex(0), d.stop_stiffness,
-                                     d.stop_dissipation, h.stop_low(), h.stop_high());
-    if (h.compliant()) {
-      auto* latch = new CompliantLatch(forces, &h, pins.back());
-      SimTK::Force::Custom(forces, latch);
-      sources.latches[i] = latch;
-    }
-    if (flexible) chains[i] = add_modal_bodies(forces, pins.back(), h, m.dep.flexible->damping_ratio, &sources.modal);
-  }
+  add_hinges(forces, bus, m.hinges, flexible, flexible ? m.dep.flexible->damping_ratio : 0.0, pins, sources, chains);
   const Eigen::Vector3d g = m.dep.gravity * (1.0 - m.dep.offload_fraction);
   if (g.norm() > 0) SimTK::Force::Gravity(forces, matter, SimTK::UnitVec3(vec(g)), g.norm());
   DissipationPower power(matter, [&sources](const SimTK::State& st) { return sources.power(st); });
   SimTK::Measure::Integrate dissipated(matter, power, SimTK::Measure::Zero());
-  // The energy each compliant latch removes: its contact dissipation alone.
-  std::vector<std::unique_ptr<SimTK::Measure::Integrate>> latch_dissipated(nh);
-  for (size_t i = 0; i < nh; ++i) {
-    if (!sources.latches[i]) continue;
-    const HingeData* h = &m.hinges[i];
-    const CompliantLatch* latch = sources.latches[i];
-    const SimTK::MobilizedBody::Pin pin = pins[i];
-    DissipationPower p(matter, [h, latch, pin](const SimTK::State& st) {
-      double c = 0;
-      const double q = pin.getOneQ(st, 0), u = pin.getOneU(st, 0);
-      return -(h->latch_force(q, u, latch->engaged(st), &c) - c) * u;
-    });
-    latch_dissipated[i] = std::make_unique<SimTK::Measure::Integrate>(matter, p, SimTK::Measure::Zero());
-  }
+  const auto latch_dissipated = latch_dissipation(matter, m.hinges, sources, pins);
   LatchLog log;
-  log.time.assign(nh, -1.0);
-  log.impulse.assign(nh, 0.0);
-  log.energy_loss.assign(nh, 0.0);
-  log.rate.assign(nh, 0.0);
-  for (size_t i = 0; i < nh; ++i) {
-    if (opt.latches && m.hinges[i].compliant()) {
-      system.addEventHandler(new EngageHandler(sources.latches[i], pins[i], static_cast<int>(i), m.hinges[i].q_latch(), &log));
-    } else if (opt.latches && m.hinges[i].drive.latch) {
-      system.addEventHandler(new LatchHandler(system, pins, static_cast<int>(i), m.hinges[i].q_latch(), &log));
-    }
-    if (m.hinges[i].drive.release_time > 0) {
-      system.addEventHandler(new ReleaseHandler(pins[i], m.hinges[i].drive.release_time));
-    }
-  }
+  add_hinge_events(system, pins, m.hinges, sources, opt.latches, &log);
   SimTK::State s = system.realizeTopology();
   system.realizeModel(s);
-  for (size_t i = 0; i < nh; ++i) {
-    pins[i].setOneQ(s, 0, m.hinges[i].q_stowed());
-    if (m.hinges[i].drive.release_time > 0) pins[i].lockAt(s, m.hinges[i].q_stowed());
-    if (flexible && i < opt.initial_modal.size()) {
-      const auto& eta = opt.initial_modal[i];
-      for (Eigen::Index k = 0; k < eta.size() && k < chains[i].scale.size(); ++k) {
-        chains[i].bodies[k].setOneQ(s, 0, eta(k) / chains[i].scale(k));
-      }
-    }
-  }
+  set_stowed_state(s, pins, m.hinges, chains, flexible, opt.initial_modal);
   system.realize(s, SimTK::Stage::Acceleration);
   const SimTK::Rotation R0 = bus.getBodyRotation(s);
 
   DeploymentResult out;
   out.flexible = flexible;
-  for (const auto& h : m.hinges) {
-    DeployedHinge d;
-    d.name = h.hinge.name;
-    d.plate = h.hinge.moving_plate;
-    d.target_angle = h.hinge.deployed_angle;
-    d.latch_angle = h.hinge.deployed_angle + h.drive.latch_offset;
-    d.release_time = h.drive.release_time;
-    d.latch_arm = h.drive.latch_arm;
-    d.compliant_latch = h.compliant();
-    out.hinges.push_back(d);
-  }
+  out.hinges = hinge_records(m.hinges);
   auto sample = [&](const SimTK::State& st) {
     system.realize(st, SimTK::Stage::Acceleration);
     out.time.push_back(st.getTime());
@@ -792,36 +867,14 @@ DeploymentResult DeploymentModel::run(const DeploymentOptions& opt) const {
     out.dissipated.push_back(dissipated.getValue(st));
     out.latch_loss.push_back(log.total_loss);
     out.angular_momentum.push_back(vec(matter.calcSystemCentralMomentum(st)[0]));
-    // Plate poses: a body frame X_GB maps body coordinates to ground. The bus frame is the antenna frame at
-    // t = 0; a wing body's frame sits on its hinge point with the antenna frame's orientation when deployed
-    // (its mass properties are taken about the hinge point), so x = R_GB (x_deployed - point) + p_GB.
-    const SimTK::Transform Xbus = bus.getBodyTransform(st);
-    std::vector<RigidPose> poses(m.spec.plates.size(), pose_of(Xbus, Eigen::Vector3d::Zero()));
-    for (size_t i = 0; i < nh; ++i) poses[m.hinges[i].plate] = pose_of(pins[i].getBodyTransform(st), m.hinges[i].point);
-    out.plate_poses.push_back(std::move(poses));
+    out.plate_poses.push_back(plate_poses(st, bus, pins, m.hinges, m.spec.plates.size()));
   };
   sample(s);
   SimTK::RungeKuttaMersonIntegrator integ(system);
   integ.setAccuracy(m.dep.accuracy);
   SimTK::TimeStepper ts(system, integ);
   ts.initialize(s);
-  const int steps = static_cast<int>(std::ceil(end_time / m.dep.report_interval - 1e-9));
-  double next_progress = 1.0;
-  for (int k = 1; k <= steps; ++k) {
-    const double t = std::min(end_time, k * m.dep.report_interval);
-    const auto status = ts.stepTo(t);
-    if (status == SimTK::Integrator::InvalidSuccessfulStepStatus || integ.isSimulationOver()) {
-      if (ts.getState().getTime() < t - 1e-12) {
-        throw SolverError("deployment: the integrator stopped at t = " + format_number(ts.getState().getTime(), 6) +
-                          " s: " + integ.getTerminationReasonString(integ.getTerminationReason()));
-      }
-    }
-    sample(ts.getState());
-    if (opt.progress && t >= next_progress) {
-      opt.progress(t);
-      next_progress += 1.0;
-    }
-  }
+  step_to_end(ts, integ, end_time, m.dep.report_interval, opt.progress, sample);
   const SimTK::State& fin = ts.getState();
   out.simulated = fin.getTime();
   energy_and_momentum_errors(m.hinges, out);

@@ -289,17 +289,29 @@ class SpecReader {
     if (!s.find_plate(plate)) o.fail("plate", "no plate named '" + plate + "'");
   }
 
+  // A plate point (plate + at_m) on a plate of this description.
+  PlatePoint read_known_plate_point(const JsonObject& o) const {
+    PlatePoint p = read_plate_point(o);
+    check_plate_ref(o, p.plate);
+    return p;
+  }
+
+  // The truss node named under "truss_node", which this description must define before.
+  std::string read_truss_node_ref(const JsonObject& o) const {
+    std::string node = o.string("truss_node");
+    if (!names.count("truss node:" + node)) o.fail("truss_node", "no truss node named '" + node + "'");
+    return node;
+  }
+
   // Where a probe or point force acts: exactly one of a plate point (plate + at_m), a truss node or a beam's end.
   void read_target(const JsonObject& o, const std::string& key, const std::string& what,
                    std::optional<PlatePoint>& point, std::string& truss_node, std::string& beam) const {
     const int kinds = int(o.has("plate")) + int(o.has("truss_node")) + int(o.has("beam"));
     if (kinds != 1) o.fail(key, what + " names exactly one of plate (with at_m), truss_node or beam");
     if (o.has("plate")) {
-      point = read_plate_point(o);
-      check_plate_ref(o, point->plate);
+      point = read_known_plate_point(o);
     } else if (o.has("truss_node")) {
-      truss_node = o.string("truss_node");
-      if (!names.count("truss node:" + truss_node)) o.fail("truss_node", "no truss node named '" + truss_node + "'");
+      truss_node = read_truss_node_ref(o);
     } else {
       beam = o.string("beam");
       if (!names.count("beam:" + beam)) o.fail("beam", "no beam named '" + beam + "'");
@@ -344,8 +356,7 @@ class SpecReader {
     SupportSpec sp;
     sp.name = o.string("name");
     unique(o, "support", sp.name);
-    sp.point = read_plate_point(o);
-    check_plate_ref(o, sp.point.plate);
+    sp.point = read_known_plate_point(o);
     sp.radius = o.non_negative("radius_m", 0.0);
     sp.fix = read_fixity(o, "fix");
     if (!sp.fix.any()) o.fail("fix", "a support must hold at least one motion");
@@ -408,10 +419,8 @@ class SpecReader {
     ActuatorSpec a;
     a.name = o.string("name");
     unique(o, "actuator", a.name);
-    a.point = read_plate_point(o);
-    check_plate_ref(o, a.point.plate);
-    a.truss_node = o.string("truss_node");
-    if (!names.count("truss node:" + a.truss_node)) o.fail("truss_node", "no truss node named '" + a.truss_node + "'");
+    a.point = read_known_plate_point(o);
+    a.truss_node = read_truss_node_ref(o);
     a.piezo = o.string("piezo");
     if (!s.piezos.count(a.piezo)) o.fail("piezo", "no piezo stack named '" + a.piezo + "'");
     return a;

@@ -4,10 +4,10 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
-#include <cstdio>
 #include <limits>
 
 #include "core/error.h"
+#include "core/number_format.h"
 
 namespace rtb::reflector {
 
@@ -20,12 +20,6 @@ std::string join(const std::vector<int>& v) {
     s.append(std::to_string(v[i]));
   }
   return s;
-}
-
-std::string sci(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", x);
-  return buf;
 }
 
 }  // namespace
@@ -47,7 +41,7 @@ Eigen::MatrixXd transfer_matrix(const Eigen::MatrixXd& K, const Eigen::MatrixXd&
                                  ? std::to_string(mode_numbers[static_cast<size_t>(dominant)])
                                  : std::to_string(dominant + 1);
     throw ModelError(what + ": stiffness K of modes " + join(mode_numbers) +
-                     " is not positive definite: smallest eigenvalue " + sci(lmin) + " (largest " + sci(lmax) +
+                     " is not positive definite: smallest eigenvalue " + format_number(lmin, 6) + " (largest " + format_number(lmax, 6) +
                      "), dominated by mode " + mode +
                      "; that mode has (almost) no bending curvature on the plate (rigid or translation): drop it "
                      "from the mode list");

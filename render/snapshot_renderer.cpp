@@ -10,9 +10,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "core/error.h"
+#include "core/number_format.h"
 #include "render/colour_bar.h"
 #include "render/offscreen_context.h"
 #include "render/png_file.h"
@@ -42,9 +42,7 @@ Eigen::MatrixX3d node_normals(const Eigen::MatrixX3d& p, const SurfaceMesh& mesh
 }
 
 std::string format_value(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  std::string s = buf;
+  std::string s = format_number(v, 3);
   if (s == "-0") s = "0";
   // A typographic minus sign reads better than a hyphen.
   if (!s.empty() && s[0] == '-') s = "\u2212" + s.substr(1);
@@ -52,9 +50,8 @@ std::string format_value(double v) {
 }
 
 std::string format_scale(double s) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, s >= 1.0 && s < 1e7 && s == std::floor(s) ? "%.0f" : "%.3g", s);
-  return buf;
+  // A whole factor below 1e7 in full (seven significant digits print it without an exponent), else three digits.
+  return format_number(s, s >= 1.0 && s < 1e7 && s == std::floor(s) ? 7 : 3);
 }
 
 // The largest font size up to `px` (down to 8) at which `line` fits in `width` pixels, so that a long
@@ -62,6 +59,64 @@ std::string format_scale(double s) {
 int fitting_size(const TextRenderer& text, const std::string& line, int px, int width) {
   while (px > 8 && text.text_width(line, px) > width) --px;
   return px;
+}
+
+// The scene's geometry after deformation: per surface and per line set, and all points together (for the view fit).
+struct DisplacedScene {
+  std::vector<Eigen::MatrixX3d> surfaces, lines;
+  Eigen::MatrixX3d all;
+};
+
+DisplacedScene displaced_scene(const Scene& scene, double deformation_scale) {
+  DisplacedScene g;
+  Eigen::Index total = 0;
+  for (const auto& s : scene.surfaces) {
+    g.surfaces.push_back(displaced_nodes(s, deformation_scale));
+    total += g.surfaces.back().rows();
+  }
+  for (const auto& l : scene.lines) {
+    g.lines.push_back(displaced_points(l, deformation_scale));
+    total += g.lines.back().rows();
+  }
+  g.all.resize(total, 3);
+  Eigen::Index row = 0;
+  for (const auto& p : g.surfaces) { g.all.middleRows(row, p.rows()) = p; row += p.rows(); }
+  for (const auto& p : g.lines) { g.all.middleRows(row, p.rows()) = p; row += p.rows(); }
+  return g;
+}
+
+// Clears the bw x bh buffer, loads the orthographic projection of `view` and the head light of `o`.
+void set_up_view_and_light(const View& view, const SnapshotOptions& o, int bw, int bh) {
+  glViewport(0, 0, bw, bh);
+  glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_DITHER);
+  glShadeModel(GL_SMOOTH);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(view.left, view.right, view.bottom, view.top, view.near_plane, view.far_plane);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  // Head light fixed in eye space (loaded while the model-view matrix is the identity).
+  const Eigen::Vector3d l = o.light.direction.normalized();
+  const auto dif = static_cast<GLfloat>(o.light.diffuse), amb = static_cast<GLfloat>(o.light.ambient);
+  const GLfloat light_dir[4] = {static_cast<GLfloat>(l.x()), static_cast<GLfloat>(l.y()), static_cast<GLfloat>(l.z()),
+                                0.0f};
+  const GLfloat diffuse[4] = {dif, dif, dif, 1.0f};
+  const GLfloat none[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+  const GLfloat ambient[4] = {amb, amb, amb, 1.0f};
+  glLightfv(GL_LIGHT0, GL_POSITION, light_dir);
+  glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
+  glLightfv(GL_LIGHT0, GL_AMBIENT, none);
+  glLightfv(GL_LIGHT0, GL_SPECULAR, none);
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, none);
+  glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+  glLoadMatrixd(view.model_view.data());
 }
 
 }  // namespace
@@ -88,58 +143,20 @@ struct SnapshotRenderer::Impl {
 
   Image draw_3d(const Scene& scene, const SnapshotOptions& o, const ColourRange& range, int w, int h) {
     const int ss = o.supersample;
-    const int bw = w * ss, bh = h * ss;
-    context.bind(bw, bh);
+    context.bind(w * ss, h * ss);
+    const DisplacedScene geometry = displaced_scene(scene, o.deformation_scale);
+    set_up_view_and_light(make_view(o.camera, geometry.all, static_cast<double>(w) / h), o, w * ss, h * ss);
+    draw_surfaces(scene, geometry.surfaces, o, range);
+    if (o.edges) draw_mesh_edges(scene, geometry.surfaces, o, ss);
+    draw_line_sets(scene, geometry.lines, ss);
+    const GLenum err = glGetError();
+    if (err != GL_NO_ERROR) throw ModelError("OpenGL error " + std::to_string(err) + " while drawing a snapshot");
+    return downsample_box(context.read_image(), ss);
+  }
 
-    // Geometry after deformation, for the view fit and drawing.
-    std::vector<Eigen::MatrixX3d> surf_pts, line_pts;
-    Eigen::Index total = 0;
-    for (const auto& s : scene.surfaces) {
-      surf_pts.push_back(displaced_nodes(s, o.deformation_scale));
-      total += surf_pts.back().rows();
-    }
-    for (const auto& l : scene.lines) {
-      line_pts.push_back(displaced_points(l, o.deformation_scale));
-      total += line_pts.back().rows();
-    }
-    Eigen::MatrixX3d all(total, 3);
-    Eigen::Index row = 0;
-    for (const auto& p : surf_pts) { all.middleRows(row, p.rows()) = p; row += p.rows(); }
-    for (const auto& p : line_pts) { all.middleRows(row, p.rows()) = p; row += p.rows(); }
-    const View view = make_view(o.camera, all, static_cast<double>(w) / h);
-
-    glViewport(0, 0, bw, bh);
-    glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LEQUAL);
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_DITHER);
-    glShadeModel(GL_SMOOTH);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(view.left, view.right, view.bottom, view.top, view.near_plane, view.far_plane);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    // Head light fixed in eye space (loaded while the model-view matrix is the identity).
-    const Eigen::Vector3d l = o.light.direction.normalized();
-    const auto dif = static_cast<GLfloat>(o.light.diffuse), amb = static_cast<GLfloat>(o.light.ambient);
-    const GLfloat light_dir[4] = {static_cast<GLfloat>(l.x()), static_cast<GLfloat>(l.y()), static_cast<GLfloat>(l.z()),
-                                  0.0f};
-    const GLfloat diffuse[4] = {dif, dif, dif, 1.0f};
-    const GLfloat none[4] = {0.0f, 0.0f, 0.0f, 1.0f};
-    const GLfloat ambient[4] = {amb, amb, amb, 1.0f};
-    glLightfv(GL_LIGHT0, GL_POSITION, light_dir);
-    glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
-    glLightfv(GL_LIGHT0, GL_AMBIENT, none);
-    glLightfv(GL_LIGHT0, GL_SPECULAR, none);
-    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
-    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
-    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, none);
-    glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
-    glLoadMatrixd(view.model_view.data());
-
-    // Surfaces.
+  // Surfaces: the field through the colour-map texture (grey without one), lit or flat.
+  void draw_surfaces(const Scene& scene, const std::vector<Eigen::MatrixX3d>& surf_pts, const SnapshotOptions& o,
+                     const ColourRange& range) const {
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.0f, 1.0f);
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
@@ -183,28 +200,31 @@ struct SnapshotRenderer::Impl {
     glDisable(GL_TEXTURE_1D);
     glDisable(GL_LIGHTING);
     glDisable(GL_COLOR_MATERIAL);
+  }
 
-    // Mesh edges.
-    if (o.edges) {
-      glLineWidth(static_cast<GLfloat>(ss));
-      glColor3ub(o.edge_colour.r, o.edge_colour.g, o.edge_colour.b);
-      glBegin(GL_LINES);
-      for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
-        const auto& mesh = scene.surfaces[i].mesh;
-        const Eigen::MatrixX3d& p = surf_pts[i];
-        for (Eigen::Index q = 0; q < mesh.quads.rows(); ++q) {
-          const int m = mesh.quads(q, 2) == mesh.quads(q, 3) ? 3 : 4;
-          for (int k = 0; k < m; ++k) {
-            const int a = mesh.quads(q, k), b = mesh.quads(q, (k + 1) % m);
-            glVertex3d(p(a, 0), p(a, 1), p(a, 2));
-            glVertex3d(p(b, 0), p(b, 1), p(b, 2));
-          }
+  // Mesh edges of every surface, in the edge colour.
+  static void draw_mesh_edges(const Scene& scene, const std::vector<Eigen::MatrixX3d>& surf_pts, const SnapshotOptions& o,
+                              int ss) {
+    glLineWidth(static_cast<GLfloat>(ss));
+    glColor3ub(o.edge_colour.r, o.edge_colour.g, o.edge_colour.b);
+    glBegin(GL_LINES);
+    for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
+      const auto& mesh = scene.surfaces[i].mesh;
+      const Eigen::MatrixX3d& p = surf_pts[i];
+      for (Eigen::Index q = 0; q < mesh.quads.rows(); ++q) {
+        const int m = mesh.quads(q, 2) == mesh.quads(q, 3) ? 3 : 4;
+        for (int k = 0; k < m; ++k) {
+          const int a = mesh.quads(q, k), b = mesh.quads(q, (k + 1) % m);
+          glVertex3d(p(a, 0), p(a, 1), p(a, 2));
+          glVertex3d(p(b, 0), p(b, 1), p(b, 2));
         }
       }
-      glEnd();
     }
+    glEnd();
+  }
 
-    // Line sets: truss members as lines, actuators as square markers.
+  // Line sets: truss members as lines, actuators as square markers.
+  static void draw_line_sets(const Scene& scene, const std::vector<Eigen::MatrixX3d>& line_pts, int ss) {
     for (std::size_t i = 0; i < scene.lines.size(); ++i) {
       const LineLayer& l = scene.lines[i];
       const Eigen::MatrixX3d& p = line_pts[i];
@@ -226,9 +246,6 @@ struct SnapshotRenderer::Impl {
         glEnd();
       }
     }
-    const GLenum err = glGetError();
-    if (err != GL_NO_ERROR) throw ModelError("OpenGL error " + std::to_string(err) + " while drawing a snapshot");
-    return downsample_box(context.read_image(), ss);
   }
 };
 

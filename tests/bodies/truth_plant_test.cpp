@@ -11,6 +11,7 @@
 #include "bodies/plate_mesher.h"
 #include "bodies/static_solver.h"
 #include "core/error.h"
+#include "core/number_format.h"
 #include "core/piezo_stack.h"
 #include "core/spec_json.h"
 #include "verify/validation/validation_structures.h"
@@ -236,7 +237,7 @@ TEST(TruthPlant, StackElongationIsTheSeriesSpringOfStackAndStructure) {
   };
   // 20 and 40 V over the bias stay inside the default stack's range (bias 50 V, at most 120 V).
   const double r = richardson(ratio, 20.0);
-  RecordProperty("richardson_minus_1", std::to_string((r - 1) * 1e9) + "e-9");
+  RecordProperty("richardson_minus_1", format_number(r - 1, 6));
   EXPECT_NEAR(r, 1.0, 1e-6);
 }
 
@@ -273,7 +274,7 @@ TEST(TruthPlant, StackActuationIsReciprocalToAnExternalForce) {
     return stack_on_force_field / force_on_stack_field;
   };
   const double r = richardson(ratio, 50.0);
-  RecordProperty("richardson_minus_1", std::to_string((r - 1) * 1e9) + "e-9");
+  RecordProperty("richardson_minus_1", format_number(r - 1, 6));
   EXPECT_NEAR(r, 1.0, 1e-6);
 }
 

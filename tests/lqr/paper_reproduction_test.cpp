@@ -16,6 +16,7 @@
 #include <string>
 
 #include "lqr/controller_comparison.h"
+#include "core/number_format.h"
 #include "lqr/csv_matrix.h"
 #include "lqr/dlqr.h"
 #include "lqr/sb02od_reference.h"
@@ -107,8 +108,8 @@ TEST(LqrPaperReproduction, LqrOnTable1AgreesWithSb02odAndIsReportedAgainstTable3
             << "||K - K_table3||_F / ||K_table3||_F = " << diff << "\n"
             << "first-order worst case from four-digit rounding of Table 1: " << rounding_bound << "\n"
             << "largest entry difference: " << (d.K - p.K_table3).cwiseAbs().maxCoeff() << "\n";
-  RecordProperty("table3_relative_difference", std::to_string(diff));
-  RecordProperty("table1_rounding_bound", std::to_string(rounding_bound));
+  RecordProperty("table3_relative_difference", rtb::format_number(diff, 6));
+  RecordProperty("table1_rounding_bound", rtb::format_number(rounding_bound, 6));
   // The finding of docs/lqr.md: the difference from Table 3 (7.6 %) exceeds what rounding Table 1 to its printed
   // digits can explain to first order (1.8 %; second order is ~(5e-5 / 0.05)^2 = 1e-6 relative, negligible), so the
   // published Table 3 is not the exact dlqr of the published Table 1 and its Q, R.

@@ -10,6 +10,7 @@
 
 #include "bodies/static_solver.h"
 #include "core/spec_json.h"
+#include "core/number_format.h"
 #include "lqr/weighted_correction.h"
 #include "rf/far_field.h"
 #include "verify/adjustment/adjustment_loop.h"
@@ -71,7 +72,7 @@ TEST(VerifyPathErrorWeights, SecondOrderLossIsTheFarFieldsOnBoresight) {
     const double predicted = path_variance_gain_loss_db(lqr::weighted_variance(metric, dn), kFrequency);
     const double actual = boresight_loss_db(model, nodes, dn, uniform);
     const double tol = fourth_order_bound_db(metric, dn);
-    RecordProperty(uniform ? "uniform_loss_db" : "feed_loss_db", std::to_string(actual));
+    RecordProperty(uniform ? "uniform_loss_db" : "feed_loss_db", format_number(actual, 6));
     EXPECT_NEAR(actual, predicted, tol) << (uniform ? "uniform" : "feed") << " illumination";
     if (!uniform) {
       // The weights are the field amplitude times the area: the power density a^2 in their place misses the far
@@ -117,8 +118,8 @@ TEST(VerifyPatternTarget, WeightedTargetLosesLessBoresightGainThanTheUnweighted)
     s.loss = boresight_loss_db(model, nodes, truth, false);
     s.bound = fourth_order_bound_db(feed, truth) +
               path_variance_gain_loss_db(2 * std::sqrt(s.j_linear * j_eps) + j_eps, kFrequency);
-    RecordProperty(std::string(s.name) + "_boresight_loss_db", std::to_string(s.loss));
-    RecordProperty(std::string(s.name) + "_tolerance_db", std::to_string(s.bound));
+    RecordProperty(std::string(s.name) + "_boresight_loss_db", format_number(s.loss, 6));
+    RecordProperty(std::string(s.name) + "_tolerance_db", format_number(s.bound, 6));
   }
   // tau_pattern minimises J_feed over every setting, so J_feed(tau) - J_feed(tau_pattern) = |M P (tau - tau_p)|^2 /
   // sum c >= 0 (exactly, J is quadratic), strictly where M P (tau - tau_p) != 0. The far-field loss follows it to
@@ -129,7 +130,7 @@ TEST(VerifyPatternTarget, WeightedTargetLosesLessBoresightGainThanTheUnweighted)
     const auto& s = settings[i];
     const double margin = path_variance_gain_loss_db(s.j_linear - p.j_linear, kFrequency);
     const double tol = p.bound + s.bound;
-    RecordProperty(std::string(s.name) + "_margin_db", std::to_string(margin));
+    RecordProperty(std::string(s.name) + "_margin_db", format_number(margin, 6));
     EXPECT_GT(margin, tol) << s.name << ": the theory's margin is within the tolerance";
     EXPECT_GT(s.loss - p.loss, margin - tol) << s.name;
     EXPECT_LT(s.loss - p.loss, margin + tol) << s.name;

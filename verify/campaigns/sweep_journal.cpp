@@ -40,7 +40,8 @@ long long id_of(const std::string& name) {
 SweepJournal::SweepJournal(const fs::path& dir, const std::string& key) : dir_(dir / "journal"), tasks_(dir_ / "tasks") {
   std::error_code ec;
   const fs::path key_file = dir_ / "campaign.json";
-  if (fs::exists(key_file, ec)) {
+  const bool resumed = fs::exists(key_file, ec);
+  if (resumed) {
     if (slurp(key_file) != key) {
       throw ConfigError("--out " + dir.string() +
                         ": holds a sweep of another campaign (or another base description or --exact): give a new "
@@ -52,10 +53,9 @@ SweepJournal::SweepJournal(const fs::path& dir, const std::string& key) : dir_(d
                                                   "empty folder (a sweep never writes over other files)");
     }
     ensure_output_dir(dir);  // first the folder the user named, so that a refusal names the --out path itself
-    ensure_output_dir(tasks_);
-    write_file_atomic(key_file, key);
   }
-  ensure_output_dir(tasks_);
+  ensure_output_dir(tasks_);  // journal/ and journal/tasks/, before the key that marks the folder as a sweep's
+  if (!resumed) write_file_atomic(key_file, key);
 }
 
 fs::path SweepJournal::task_file(long long id) const { return tasks_ / fmt::format("{}{:08d}{}", kPrefix, id, kSuffix); }

@@ -126,16 +126,17 @@ std::vector<PatternAtFrequency> patterns_of(const bodies::StructureModel& model,
   std::vector<std::size_t> leaders;
   for (std::size_t f : first)
     if (f < tasks.size()) leaders.push_back(f);
-  const auto lead = evaluate_on_cores<PatternAtFrequency>(leaders.size(), [&](std::size_t i) {
+  auto lead = evaluate_on_cores<PatternAtFrequency>(leaders.size(), [&](std::size_t i) {
     return one(tasks[leaders[i]], nullptr);
   });
   std::vector<const rf::PatternFigures*> ideal(kSounderFrequenciesGhz.size(), nullptr);
   for (std::size_t i = 0; i < leaders.size(); ++i) ideal[tasks[leaders[i]].frequency] = &lead[i].pattern.ideal;
+  // The leaders' slots stay empty while the others read their ideal patterns; they are moved in afterwards.
   auto rest = evaluate_on_cores<PatternAtFrequency>(tasks.size(), [&](std::size_t i) -> PatternAtFrequency {
-    const auto l = std::find(leaders.begin(), leaders.end(), i);
-    if (l != leaders.end()) return lead[std::size_t(l - leaders.begin())];
+    if (std::find(leaders.begin(), leaders.end(), i) != leaders.end()) return {};
     return one(tasks[i], ideal[tasks[i].frequency]);
   });
+  for (std::size_t i = 0; i < leaders.size(); ++i) rest[leaders[i]] = std::move(lead[i]);
   return rest;
 }
 
@@ -231,7 +232,7 @@ void pattern_section(Report& rep, ReportContext& ctx) {
   for (const auto& n : step_normals) tasks.push_back({&n, image_f, false});
   Report::progress(fmt::format("far-field pattern: {} patterns of {} states and {} adjustment steps", tasks.size(),
                                states.size(), step_normals.size()));
-  const auto patterns = patterns_of(model, tasks);
+  auto patterns = patterns_of(model, tasks);
   std::size_t next_pattern = 0;
 
   std::vector<std::pair<std::string, std::string>> images_written;  // listed after the tables
@@ -240,7 +241,7 @@ void pattern_section(Report& rep, ReportContext& ctx) {
     auto& jstate = js["states"].emplace_back(nlohmann::json{{"state", st.label}});
     std::optional<PatternAtFrequency> last;
     for (double ghz : kSounderFrequenciesGhz) {
-      auto p = patterns[next_pattern++];
+      auto p = std::move(patterns[next_pattern++]);
       jstate["frequencies"].push_back(pattern_json(p));
       rep.md << figures_row(st.label, ghz, p);
       found[st.key].push_back(p);
@@ -307,7 +308,7 @@ void pattern_section(Report& rep, ReportContext& ctx) {
       for (std::size_t f = 0; f < kSounderFrequenciesGhz.size(); ++f) {
         const double ghz = kSounderFrequenciesGhz[f];
         if (!ends && ghz != image_ghz) continue;
-        per_step.back().push_back(ends ? found.at(known)[f] : patterns[next_pattern++]);
+        per_step.back().push_back(ends ? found.at(known)[f] : std::move(patterns[next_pattern++]));
         jstep["frequencies"].push_back(pattern_json(per_step.back().back()));
         if (ghz == image_ghz) image_loss[i].push_back(per_step.back().back().pattern.gain_loss_db);
       }

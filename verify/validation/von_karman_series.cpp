@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/number_format.h"
 
 namespace rtb::verify {
 
@@ -147,8 +148,8 @@ VonKarmanSolution von_karman_simply_supported(double Q, double aspect, double nu
       rel = load_norm > 0 ? r.norm() / load_norm : r.norm();
       if (rel < 1e-12) break;
       if (it == 40)
-        throw SolverError("von Karman series: Newton did not converge at Q = " + std::to_string(q) +
-                          " (residual " + std::to_string(rel) + " of the load)");
+        throw SolverError("von Karman series: Newton did not converge at Q = " + format_number(q, 6) +
+                          " (residual " + format_number(rel) + " of the load)");
       if (it == 0 || rel > 0.1 * previous) jacobian(q);
       previous = rel;
       w -= lu.solve(r);
