@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <set>
+#include <nlohmann/json.hpp>
 #include <tuple>
 
 #include "core/error.h"
@@ -102,10 +103,60 @@ TEST(CampaignTasks, ExpansionIsOneToOneAndDesignsAreContiguous) {
     last_design = t.design;
   }
   EXPECT_EQ((long long)seen.size(), n);
-  // The same draw at every season and hour of a design (a built unit), different draws between designs.
-  EXPECT_EQ(design_draws(c, 1), design_draws(c, 1));
-  EXPECT_NE(design_draws(c, 1), design_draws(c, 2));
+  // The same draw at every season and hour of a design (a built unit: tasks 15 and 29 are design 1's first and
+  // last), different draws between designs (equal doubles from two Philox blocks: a 2^-53 coincidence).
+  EXPECT_EQ(task_of(c, 15).design, 1);
+  EXPECT_EQ(task_of(c, 29).design, 1);
   EXPECT_EQ(task_parameter_cells(c, task_of(c, 15)).back(), task_parameter_cells(c, task_of(c, 29)).back());
+  EXPECT_NE(design_draws(c, 1), design_draws(c, 2));
+}
+
+// A task's drawn values depend on the seed and its draw index alone: the same (variant, draw, season, hour) in a
+// campaign with other seasons, hours, variants before it, more draws and another distribution listed first gets
+// bit-identical values, and a relative spread scales the same variate in every variant (common random numbers).
+// The numbers are exact (a counter-based generator has no state), so the comparisons are equalities.
+TEST(CampaignTasks, ATasksDrawDoesNotDependOnTheOtherAxes) {
+  const std::string cte = R"({"path": "/beam_materials/m55j_box/cte_per_K", "sd": 1e-7})";
+  const std::string wall = R"({"path": "/beam_materials/m55j_box/wall_m", "distribution": "uniform",
+                                "half_width": 0.05, "relative": true})";
+  const auto small = parse(R"({"name": "n", "axes": {"hours": [12], "variants": [{"name": "a"}]},
+    "monte_carlo": {"seed": 5, "draws": 3, "distributions": [)" + cte + "," + wall + "]}}");
+  const auto large = parse(R"({"name": "n", "axes": {"seasons": ["winter", "equinox"], "hours": [0, 12, 18],
+    "variants": [{"name": "b", "overrides": {"/beam_materials/m55j_box/wall_m": 0.004}}, {"name": "a"}]},
+    "monte_carlo": {"seed": 5, "draws": 7, "distributions": [{"path": "/plate_materials/reflector_sandwich/face/thickness_m",
+    "sd": 1e-6}, )" + wall + "," + cte + "]}}");
+  auto find = [](const CampaignSpec& c, const CampaignTask& t) {
+    for (long long id = 0; id < task_count(c); ++id) {
+      const auto u = task_of(c, id);
+      if (c.variants[std::size_t(u.variant)].name == "a" && u.draw == t.draw && u.season == t.season && u.hour == t.hour)
+        return u;
+    }
+    throw InternalError("task not found");
+  };
+  for (long long id = 0; id < task_count(small); ++id) {
+    const auto t = task_of(small, id);
+    const auto u = find(large, t);
+    EXPECT_NE(u.id, t.id);  // another task id and design in the larger campaign
+    const auto a = design_draws(small, t.design), b = design_draws(large, u.design);
+    ASSERT_EQ(a.size(), 2u);
+    ASSERT_EQ(b.size(), 3u);
+    EXPECT_EQ(a[0], b[2]) << "cte, draw " << t.draw;   // bit-identical
+    EXPECT_EQ(a[1], b[1]) << "wall, draw " << t.draw;
+    // Variant b (design t.draw of the larger campaign) overrides the wall with 4 mm: the same relative variate
+    // scales it as it scales the base's nominal in variant a. Each ratio is two roundings of a number near 1.
+    const double z = draw_variates(small, t.draw)[1], base_wall = nlohmann::json::parse(small.base_json)
+        .at(nlohmann::json::json_pointer("/beam_materials/m55j_box/wall_m")).get<double>();
+    EXPECT_NEAR(a[1] / base_wall, 1.0 + 0.05 * z, 1e-15);
+    EXPECT_NEAR(design_draws(large, t.draw)[1] / 0.004, 1.0 + 0.05 * z, 1e-15);
+  }
+  // Different draws and a different seed are different units.
+  EXPECT_NE(draw_variates(small, 0), draw_variates(small, 1));
+  auto reseeded = small;
+  reseeded.seed = 6;
+  EXPECT_NE(draw_variates(small, 2), draw_variates(reseeded, 2));
+  // A key path scattered twice is refused, naming it.
+  expect_config_error(R"({"name": "n", "monte_carlo": {"draws": 2, "distributions": [)" + cte + "," + cte + "]}}",
+                      "monte_carlo.distributions[1].path");
 }
 
 }  // namespace

@@ -11,10 +11,14 @@
 #include <sstream>
 #include <unistd.h>
 
+#include <fmt/format.h>
+
+#include "bodies/deployment.h"
 #include "bodies/static_solver.h"
 #include "core/error.h"
 #include "core/spec_json.h"
 #include "verify/campaigns/campaign_spec.h"
+#include "verify/campaigns/design_runner.h"
 #include "verify/campaigns/sweep_runner.h"
 #include "verify/campaigns/task_expansion.h"
 #include "verify/campaigns/thermal_superposition.h"
@@ -89,6 +93,52 @@ TEST(CampaignSweep, AnotherCampaignInTheSameFolderIsRefused) {
   sweep(parse_campaign(a, "a", "."), a, out, 1);
   EXPECT_THROW(sweep(parse_campaign(b, "b", "."), b, out, 1), ConfigError);
   fs::remove_all(scratch(""));
+}
+
+// analyses.deployment: each row of a design carries the figures of the design's own deployment sequence, the run
+// `rtb deploy` makes (bodies/deployment.h), the same on every row (the deployment depends on neither season nor
+// hour). A contract, so the cells are compared as text at the table's 9 significant digits; the simulation is
+// deterministic (fixed-step event handling on the same description), so equality is exact.
+TEST(CampaignDeployment, EveryRowCarriesTheDesignsDeploymentFigures) {
+  const std::string text = R"({"name": "dep", "axes": {"hours": [0, 12]}, "analyses": {"deployment": {}},
+    "outputs": {"plots": false}})";
+  const auto c = parse_campaign(text, "dep", ".");
+  const auto header = figure_header(c);
+  DesignRunner runner(c, 0, false);
+  const auto r0 = runner.figures(task_of(c, 0)), r1 = runner.figures(task_of(c, 1));
+  ASSERT_EQ(r0.size(), header.size());
+  auto at = [&](const std::vector<std::string>& row, const std::string& key) {
+    const auto it = std::find(header.begin(), header.end(), key);
+    if (it == header.end()) throw InternalError("no column " + key);
+    return row[std::size_t(it - header.begin())];
+  };
+  bodies::DeploymentOptions o;
+  o.contact_is_error = false;
+  const auto direct = bodies::DeploymentModel(default_antenna_spec()).run(o);
+  double last = 0, rms = 0;
+  int latched = 0;
+  for (const auto& h : direct.hinges) {
+    if (h.lock_time >= 0) ++latched, last = std::max(last, h.lock_time);
+  }
+  for (const auto& p : direct.plates) rms = std::max(rms, p.deployed_rms);
+  for (const auto* row : {&r0, &r1}) {
+    EXPECT_EQ(at(*row, "dep_hinges"), std::to_string(direct.hinges.size()));
+    EXPECT_EQ(at(*row, "dep_latched"), std::to_string(latched));
+    EXPECT_EQ(at(*row, "dep_last_lock_s"), fmt::format("{:.9g}", last));
+    EXPECT_EQ(at(*row, "dep_max_deployed_rms_um"), fmt::format("{:.9g}", rms * 1e6));
+    EXPECT_EQ(at(*row, "dep_min_clearance_mm"), fmt::format("{:.9g}", direct.clearance.min_clearance * 1e3));
+    EXPECT_EQ(at(*row, "dep_contact"), direct.clearance.contact ? "1" : "0");
+  }
+  // The thermal figures still differ between the hours (eclipse and noon), the deployment's do not.
+  EXPECT_NE(at(r0, "rms_um"), at(r1, "rms_um"));
+  // A base description without a deployment section cannot take the analysis: exit 2 naming the key.
+  try {
+    parse_campaign(R"({"name": "d", "base": "ss_plate_uniform.json", "analyses": {"deployment": {}}})", "d",
+                   rtb::test::source_dir() / "examples/validation");
+    FAIL() << "no ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("analyses.deployment"), std::string::npos) << e.what();
+  }
 }
 
 // The fast path against full solves over the equinox day. u(ell) = G ell + q(ell) + O(|ell|^3), q quadratic

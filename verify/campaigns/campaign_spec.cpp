@@ -14,6 +14,7 @@
 #include "core/json_text.h"
 #include "core/spec_json.h"
 #include "thermal/season.h"
+#include "verify/campaigns/counter_draws.h"
 
 namespace rtb::verify {
 
@@ -152,6 +153,14 @@ void read_monte_carlo(const JsonObject& root, const nlohmann::json& base, Campai
       d.fail("distribution", "'" + kind + "' is not normal or uniform");
     }
     cd.relative = d.boolean("relative", false);
+    // Each scattered value has its own generator stream (the hash of its key path, counter_draws.h).
+    for (const auto& other : c.distributions) {
+      if (other.path == cd.path) d.fail("path", cd.path + " repeated: scatter each value once");
+      if (philox_stream_of(other.path) == philox_stream_of(cd.path)) {
+        d.fail("path", cd.path + " and " + other.path + " share a generator stream (a one in 4e9 coincidence "
+                                                         "of their hashes): vary one of them through variants instead");
+      }
+    }
     c.distributions.push_back(cd);
   }
   if (c.draws > 0 && c.distributions.empty()) {
@@ -162,7 +171,17 @@ void read_monte_carlo(const JsonObject& root, const nlohmann::json& base, Campai
 void read_analyses(const JsonObject& root, CampaignSpec& c, const nlohmann::json& base) {
   if (!root.has("analyses")) return;
   const auto an = root.object("analyses");
-  an.allow_only({"thermal", "surface", "adjustment"});
+  an.allow_only({"thermal", "surface", "adjustment", "deployment"});
+  if (an.has("deployment")) {
+    const auto dep = an.object("deployment");
+    dep.allow_only({"sweep_check"});
+    if (!base.contains("deployment")) {
+      an.fail("deployment", "the base description has no \"deployment\" section (hinges, latches): add one or "
+                            "remove analyses.deployment");
+    }
+    c.deployment.enabled = true;
+    c.deployment.sweep_check = dep.boolean("sweep_check", true);
+  }
   if (an.has("thermal")) {
     const auto th = an.object("thermal");
     th.allow_only({"method"});

@@ -2,7 +2,7 @@
 // sweep (seasons, hours of the day, named design variants as key-path overrides of the description, Monte Carlo
 // draws of description values from stated distributions with a seed), the analyses run per task (thermal
 // deformation on the truth plant, surface error with Ruze's gain loss, closed-loop shape adjustment with a
-// controller designed on an approximate model) and the outputs. Read strictly: an unknown key or a bad value is
+// controller designed on an approximate model, optionally the deployment sequence) and the outputs. Read strictly: an unknown key or a bad value is
 // a ConfigError naming its key path ("axes.variants[1].overrides./plates/0/divisions") and the fix.
 #pragma once
 #include <filesystem>
@@ -41,6 +41,13 @@ struct AdjustmentAnalysis {
   double rho = 1e-2;                 // LQR price of force (ControllerSettings::lqr_rho)
 };
 
+// analyses.deployment: the deployment sequence of each design (bodies/deployment.h, as `rtb deploy`), once per
+// design (it depends on neither season nor hour), its figures repeated on each of the design's rows.
+struct DeploymentAnalysis {
+  bool enabled = false;
+  bool sweep_check = true;           // the plate-plate clearance along the trajectory (contact is a column, not an error)
+};
+
 struct CampaignSpec {
   std::string name;
   std::string base_json;                     // the base description's JSON text
@@ -54,6 +61,7 @@ struct CampaignSpec {
   bool thermal_steady = false;               // analyses.thermal.method "steady" (default "transient")
   double ruze_frequency_hz = 60e9;           // analyses.surface.ruze_ghz
   AdjustmentAnalysis adjustment;
+  DeploymentAnalysis deployment;
   bool plots = true;                         // outputs.plots
   bool fast_path = true;                     // outputs.fast_path: thermal superposition when no adjustment needs full solves
   double fast_path_tolerance = 1e-4;         // outputs.fast_path_tolerance: its SVD truncation s_{r+1} / s_1

@@ -28,6 +28,12 @@ UniformPair philox_uniform_pair(std::uint64_t seed, std::uint64_t draw, std::uin
   return {to_open_unit(a), to_open_unit(b)};
 }
 
+std::uint32_t philox_stream_of(const std::string& name) {
+  std::uint32_t h = 2166136261u;
+  for (unsigned char ch : name) h = (h ^ ch) * 16777619u;
+  return h;
+}
+
 double philox_normal(std::uint64_t seed, std::uint64_t draw, std::uint32_t stream) {
   const auto u = philox_uniform_pair(seed, draw, stream);
   return std::sqrt(-2.0 * std::log(u.u1)) * std::cos(2.0 * M_PI * u.u2);

@@ -3,8 +3,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <optional>
 
+#include "bodies/deployment.h"
 #include "bodies/static_solver.h"
 #include "bodies/truth_plant.h"
 #include "core/error.h"
@@ -34,6 +37,12 @@ std::vector<std::string> figure_header(const CampaignSpec& c) {
       h.push_back(k);
     }
   }
+  if (c.deployment.enabled) {
+    for (const char* k : {"dep_hinges", "dep_latched", "dep_last_lock_s", "dep_max_latch_impulse_nms",
+                          "dep_max_peak_latch_force_n", "dep_max_deployed_rms_um", "dep_min_clearance_mm", "dep_contact"}) {
+      h.push_back(k);
+    }
+  }
   return h;
 }
 
@@ -46,11 +55,12 @@ struct DesignRunner::Impl {
   std::map<std::size_t, std::vector<bodies::ModelLoadCase>> season_loads;  // season index -> one load per campaign hour
   std::optional<ThermalSuperposition> superposed;                  // fast path: every (season, hour) case
   std::unique_ptr<AdjustmentCampaign> adjustment;
+  StructureSpec structure;                                          // the design's description
+  std::vector<std::string> deployment;                              // its deployment cells, found once
 
-  Impl(const CampaignSpec& spec, int d, bool exact) : c(spec), design(d) {
-    auto structure = design_spec(c, design);
-    if (c.adjustment.enabled && c.adjustment.unlimited_stroke) structure = with_unlimited_stroke(std::move(structure));
-    plant = std::make_unique<bodies::TruthPlant>(bodies::build_structure_model(structure));
+  Impl(const CampaignSpec& spec, int d, bool exact) : c(spec), design(d), structure(design_spec(c, design)) {
+    plant = std::make_unique<bodies::TruthPlant>(bodies::build_structure_model(
+        c.adjustment.enabled && c.adjustment.unlimited_stroke ? with_unlimited_stroke(structure) : structure));
     solver = std::make_unique<bodies::StaticSolver>(*plant);
     fast = c.fast_path && !exact && !c.adjustment.enabled;
   }
@@ -89,6 +99,31 @@ struct DesignRunner::Impl {
       superposed = superpose_thermal_cases(*solver, all, c.fast_path_tolerance);
     }
     return superposed->displacement(Eigen::Index(s * c.hours.size() + h));
+  }
+
+  // The deployment sequence of the design (as `rtb deploy`; a contact along the sweep is the dep_contact column,
+  // not an error), run on the design's first task: the number of hinges and of those that latched, the last lock
+  // time, the largest latch impulse and compliant-latch peak force over the hinges (empty when no hinge has a
+  // compliant latch), the largest settled deployed RMS over the wing plates, the closest plate-plate approach.
+  const std::vector<std::string>& deployment_cells() {
+    if (!deployment.empty()) return deployment;
+    bodies::DeploymentOptions o;
+    o.sweep_check = c.deployment.sweep_check;
+    o.contact_is_error = false;
+    const auto r = bodies::DeploymentModel(structure).run(o);
+    int latched = 0;
+    double last_lock = 0, impulse = 0, force = -1, rms = 0;
+    for (const auto& h : r.hinges) {
+      if (h.lock_time >= 0) ++latched, last_lock = std::max(last_lock, h.lock_time);
+      impulse = std::max(impulse, std::abs(h.latch_impulse));
+      if (h.compliant_latch) force = std::max(force, h.peak_latch_force);
+    }
+    for (const auto& p : r.plates) rms = std::max(rms, p.deployed_rms);
+    deployment = {std::to_string(r.hinges.size()), std::to_string(latched), latched > 0 ? cell(last_lock) : "",
+                  cell(impulse), force >= 0 ? cell(force) : "", cell(rms * 1e6),
+                  c.deployment.sweep_check ? cell(r.clearance.min_clearance * 1e3) : "",
+                  c.deployment.sweep_check ? (r.clearance.contact ? "1" : "0") : ""};
+    return deployment;
   }
 
   void adjustment_cells(std::size_t s, std::size_t h, std::vector<std::string>& cells) {
@@ -143,6 +178,10 @@ std::vector<std::string> DesignRunner::figures(const CampaignTask& task) {
                                     cell(e.rms_best_fit_paraboloid * 1e6), cell(e.best_paraboloid.focal_change * 1e6),
                                     cell(ruze_gain_loss_db(e.rms_best_fit_paraboloid, m.c.ruze_frequency_hz))};
   if (m.c.adjustment.enabled) m.adjustment_cells(s, h, cells);
+  if (m.c.deployment.enabled) {
+    const auto& d = m.deployment_cells();
+    cells.insert(cells.end(), d.begin(), d.end());
+  }
   return cells;
 }
 

@@ -4,7 +4,8 @@
 // thermal_superposition.h), the whole antenna's surface error (verify/surface/surface_error.h) with Ruze's gain loss
 // (verify/surface/ruze_loss.h) and, when the campaign asks for it, the closed-loop shape adjustment of one plate or the
 // whole antenna (verify/adjustment/adjustment_campaign.h; the influence is measured once per design, about the design's
-// first season and hour). Every figure is a pure function of the campaign and the task id.
+// first season and hour) and the deployment sequence (bodies/deployment.h, once per design: it depends on neither
+// season nor hour). Every figure is a pure function of the campaign and the task id.
 #pragma once
 #include <map>
 #include <memory>

@@ -40,11 +40,22 @@ CampaignTask task_of(const CampaignSpec& c, long long id) {
   return t;
 }
 
+std::vector<double> draw_variates(const CampaignSpec& c, int draw) {
+  std::vector<double> z;
+  for (const auto& d : c.distributions) {
+    const auto stream = philox_stream_of(d.path);
+    z.push_back(d.kind == DrawKind::Normal ? philox_normal(c.seed, std::uint64_t(draw), stream)
+                                           : philox_symmetric_uniform(c.seed, std::uint64_t(draw), stream));
+  }
+  return z;
+}
+
 std::vector<double> design_draws(const CampaignSpec& c, int design) {
   std::vector<double> values;
   if (c.draws == 0) return values;
   const auto base = parse_json_text(c.base_json, c.base_origin);
   const auto& variant = c.variants[std::size_t(design / draws_per_variant(c))];
+  const auto z = draw_variates(c, design % draws_per_variant(c));
   for (std::size_t k = 0; k < c.distributions.size(); ++k) {
     const auto& d = c.distributions[k];
     const nlohmann::json::json_pointer ptr(d.path);
@@ -52,10 +63,7 @@ std::vector<double> design_draws(const CampaignSpec& c, int design) {
     const double nominal = variant.overrides.contains(d.path) && variant.overrides[d.path].is_number()
                                ? variant.overrides[d.path].get<double>()
                                : base.at(ptr).get<double>();
-    // Counter (design, distribution): one stream per scattered value of a built unit.
-    const double z = d.kind == DrawKind::Normal ? philox_normal(c.seed, std::uint64_t(design), std::uint32_t(k))
-                                                : philox_symmetric_uniform(c.seed, std::uint64_t(design), std::uint32_t(k));
-    const double delta = d.spread * z;
+    const double delta = d.spread * z[k];
     values.push_back(d.relative ? nominal * (1.0 + delta) : nominal + delta);
   }
   return values;

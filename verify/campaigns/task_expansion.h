@@ -2,8 +2,11 @@
 // id = ((variant D + draw) S + season) H + hour over V variants, D = max(1, draws) draws, S seasons and H hours,
 // so the tasks of one design (variant, draw) are contiguous and share one truth plant. A design's description
 // is the base with the variant's overrides and then the draw's scatter applied at their key paths; the scatter
-// is drawn from the counter-based generator (counter_draws.h) keyed by the seed with counter (design, distribution):
-// a built unit has the same scatter at every season and hour, and the numbers of a task depend on its id alone.
+// is drawn from the counter-based generator (counter_draws.h) keyed by the seed with counter (draw index, stream
+// of the key path): draw j is built unit j, with the same scatter at every season and hour and in every variant
+// (common random numbers: a variant comparison sees the same units), so a task's drawn values depend on the seed
+// and its id's draw index alone, never on the other axes, the number of draws, the other distributions or the
+// worker that computes it.
 #pragma once
 #include <nlohmann/json.hpp>
 #include <string>
@@ -26,7 +29,11 @@ long long task_count(const CampaignSpec& c);
 int design_count(const CampaignSpec& c);
 CampaignTask task_of(const CampaignSpec& c, long long id);
 
-// The drawn values of a design at the distributions' key paths, in their order (empty without draws).
+// The standard variates of draw `draw` (normal N(0, 1) or uniform on (-1, 1)), one per distribution in their order.
+std::vector<double> draw_variates(const CampaignSpec& c, int draw);
+
+// The drawn values of a design at the distributions' key paths, in their order (empty without draws): the
+// nominal (the variant's override, else the base's) plus spread z, or times (1 + spread z) when relative.
 std::vector<double> design_draws(const CampaignSpec& c, int design);
 
 // The description of a design as JSON text; throws ConfigError naming the variant or draw when the overrides or
