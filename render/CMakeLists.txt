@@ -34,7 +34,10 @@ target_link_libraries(rtb_render
   PRIVATE PkgConfig::OSMESA PkgConfig::PLPLOT PkgConfig::FREETYPE PkgConfig::LIBPNG GIF::GIF)
 rtb_warnings(rtb_render)
 
-# A demo that renders sample snapshots and plots of a synthetic 5 m reflector into a folder.
-add_executable(rtb_render_demo render_demo.cpp)
-target_link_libraries(rtb_render_demo PRIVATE rtb_render)
-rtb_warnings(rtb_render_demo)
+# A demo that renders sample snapshots and plots of a synthetic 5 m reflector into a folder. No test runs it, so
+# the sanitizer build (which builds only what `ctest -L unit` runs) leaves it out.
+if(NOT RTB_SANITIZE)
+  add_executable(rtb_render_demo render_demo.cpp)
+  target_link_libraries(rtb_render_demo PRIVATE rtb_render)
+  rtb_warnings(rtb_render_demo)
+endif()
