@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "Simbody.h"
 #include "bodies/latch_settling.h"
@@ -644,11 +645,9 @@ void latch_metrics(const StructureSpec& spec, const std::vector<HingeData>& hing
     const auto r = latch_settling(g, out.time, q, {d.modal, d.modal_rate}, d.lock_time, threshold);
     d.vibration_rms = r.vibration_rms;
     d.settling_time = r.settling_time;
-    for (double t : d.latch_torque) d.peak_latch_torque = std::max(d.peak_latch_torque, std::abs(t));
+    for (double t : d.latch_torque_peak) d.peak_latch_torque = std::max(d.peak_latch_torque, t);
     d.peak_latch_force = h.compliant() ? d.peak_latch_torque / h.drive.latch_arm : -1;
-    if (g.wing) {
-      for (const auto& eta : d.modal) d.peak_strain = std::max(d.peak_strain, hinge_peak_strain(*g.wing, eta));
-    }
+    for (double e : d.strain_peak) d.peak_strain = std::max(d.peak_strain, e);
     out.plates.push_back({d.plate, deployed[h.plate], r.deployed_normal, r.deployed_rms});
   }
 }
@@ -772,8 +771,17 @@ DeploymentResult DeploymentModel::run(const DeploymentOptions& opt) const {
     d.compliant_latch = h.compliant();
     out.hinges.push_back(d);
   }
+  // Peaks over the accepted integrator steps between two samples (DeployedHinge::latch_torque_peak).
+  std::vector<double> latch_peak(nh, 0.0), strain_peak(nh, 0.0);
+  auto track_peaks = [&](const SimTK::State& st) {
+    for (size_t i = 0; i < nh; ++i) {
+      if (sources.latches[i]) latch_peak[i] = std::max(latch_peak[i], std::abs(sources.latches[i]->torque(st)));
+      if (flexible) strain_peak[i] = std::max(strain_peak[i], hinge_peak_strain(*m.hinges[i].wing, modal_coordinates(st, chains[i])));
+    }
+  };
   auto sample = [&](const SimTK::State& st) {
     system.realize(st, SimTK::Stage::Acceleration);
+    track_peaks(st);
     out.time.push_back(st.getTime());
     for (size_t i = 0; i < nh; ++i) {
       const double q = pins[i].getOneQ(st, 0), u = pins[i].getOneU(st, 0);
@@ -784,6 +792,8 @@ DeploymentResult DeploymentModel::run(const DeploymentOptions& opt) const {
       d.torque.push_back(m.hinges[i].torque(q, u, engaged));
       d.peak_torque = std::max(d.peak_torque, std::abs(d.torque.back()));
       d.latch_torque.push_back(sources.latches[i] ? sources.latches[i]->torque(st) : 0.0);
+      d.latch_torque_peak.push_back(std::exchange(latch_peak[i], 0.0));
+      d.strain_peak.push_back(std::exchange(strain_peak[i], 0.0));
       if (flexible) d.modal.push_back(modal_coordinates(st, chains[i]));
       if (flexible) d.modal_rate.push_back(modal_coordinates(st, chains[i], true));
     }
@@ -803,18 +813,24 @@ DeploymentResult DeploymentModel::run(const DeploymentOptions& opt) const {
   sample(s);
   SimTK::RungeKuttaMersonIntegrator integ(system);
   integ.setAccuracy(m.dep.accuracy);
+  integ.setReturnEveryInternalStep(true);  // every accepted step reaches track_peaks
   SimTK::TimeStepper ts(system, integ);
+  ts.setReportAllSignificantStates(true);  // stepTo returns after each of those steps (and each event)
   ts.initialize(s);
   const int steps = static_cast<int>(std::ceil(end_time / m.dep.report_interval - 1e-9));
   double next_progress = 1.0;
   for (int k = 1; k <= steps; ++k) {
     const double t = std::min(end_time, k * m.dep.report_interval);
-    const auto status = ts.stepTo(t);
-    if (status == SimTK::Integrator::InvalidSuccessfulStepStatus || integ.isSimulationOver()) {
-      if (ts.getState().getTime() < t - 1e-12) {
-        throw SolverError("deployment: the integrator stopped at t = " + format_number(ts.getState().getTime(), 6) +
-                          " s: " + integ.getTerminationReasonString(integ.getTerminationReason()));
+    while (ts.getState().getTime() < t) {
+      const auto status = ts.stepTo(t);
+      if (status == SimTK::Integrator::InvalidSuccessfulStepStatus || integ.isSimulationOver()) {
+        if (ts.getState().getTime() < t - 1e-12) {
+          throw SolverError("deployment: the integrator stopped at t = " + format_number(ts.getState().getTime(), 6) +
+                            " s: " + integ.getTerminationReasonString(integ.getTerminationReason()));
+        }
+        break;
       }
+      if (ts.getState().getTime() < t) track_peaks(ts.getState());
     }
     sample(ts.getState());
     if (opt.progress && t >= next_progress) {

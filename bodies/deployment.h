@@ -46,6 +46,10 @@ struct DeployedHinge {
   double peak_strain = 0;             // largest hinge-region outer-fibre principal strain of the plate [-]
   std::vector<double> angle, rate, torque;  // sampled at DeploymentResult::time
   std::vector<double> latch_torque;   // compliant latch contact torque [N m], sampled
+  // Peak hold between samples: the largest |latch contact torque| [N m] and hinge-region strain [-] over the
+  // integrator's accepted steps since the previous sample (and at the sample itself). The contact rings at periods
+  // near the output interval, so the sampled values alone alias.
+  std::vector<double> latch_torque_peak, strain_peak;
   // RMS over the plate's stacks of the normal vibration amplitude about the settled state [m], sampled
   // (bodies/latch_settling.h: the rigid rotation's excursion plus each mode's damped-oscillator envelope).
   std::vector<double> vibration_rms;

@@ -3,6 +3,7 @@
 // the energy balance with every damper off, the compliant latch and the sweep collision check.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <tuple>
 
@@ -241,6 +242,35 @@ TEST(FlexibleDeployment, EnergyBalancesWithEveryDamperOffAndTheCompliantLatchHol
   const auto rd = DeploymentModel(spec).run();
   EXPECT_GT(rd.hinges[0].latch_energy_loss, 0);
   EXPECT_LT(rd.energy_error_rel, 1e-6);
+}
+
+TEST(FlexibleDeployment, PeakLatchForceDoesNotDependOnTheOutputInterval) {
+  auto spec = flexible_wing(kPi / 2, false);
+  auto& h = spec.deployment->hinges[0];
+  h.latch_model = DeploymentHingeSpec::LatchModel::Compliant;
+  h.latch_stiffness = 2e3;
+  h.latch_damping = 0;
+  h.latch_play = 2e-3;
+  spec.deployment->end_time = 1.5;
+  DeploymentOptions rigid;
+  rigid.rigid_wings = true;
+  auto peak_at = [&](double interval) {
+    spec.deployment->report_interval = interval;
+    return DeploymentModel(spec).run(rigid).hinges[0];
+  };
+  const auto fine = peak_at(5e-4), coarse = peak_at(5e-2);
+  ASSERT_GT(fine.lock_time, 0);
+  ASSERT_GT(fine.peak_latch_force, 0);
+  // The wing (about 1.7 kg m^2 about the hinge) on the 2e3 N m/rad latch rings at omega ~ 34 rad/s: a contact lasts
+  // ~90 ms, so 50 ms samples alone miss its peak by up to 1 - cos(omega 25 ms) ~ 35 %. Sampled every 0.5 ms the
+  // peak is resolved to (omega 0.25 ms)^2 / 2 ~ 4e-5; the peak over the integrator's accepted steps (Merson at
+  // 1e-10 takes steps of a few ms here) to (omega h / 2)^2 / 2, 1e-3 for h = 2.6 ms: the two agree within 2e-3
+  // (measured 7e-6; the 50 ms samples alone were 1.2 % low).
+  EXPECT_NEAR(coarse.peak_latch_force, fine.peak_latch_force, 2e-3 * fine.peak_latch_force);
+  double sampled = 0;
+  for (double t : coarse.latch_torque) sampled = std::max(sampled, std::abs(t) / coarse.latch_arm);
+  EXPECT_GE(coarse.peak_latch_force, sampled);  // the peak hold includes every sample
+  ASSERT_EQ(coarse.latch_torque_peak.size(), coarse.latch_torque.size());
 }
 
 TEST(FlexibleDeployment, ACollidingSequenceIsAModelErrorNamingThePlatesAndTheTime) {

@@ -68,7 +68,7 @@ render::LinePlotSpec latch_load_plot(const bodies::DeploymentResult& r) {
   render::LinePlotSpec plot;
   plot.title = "Latch load after each lock";
   plot.x_label = "Time since the lock [s]";
-  plot.y_label = "Latch contact force [N]";
+  plot.y_label = "Latch contact force, peak per output step [N]";
   for (const auto& h : r.hinges) {
     if (!h.compliant_latch || h.lock_time < 0) continue;
     const auto [a, b] = after_lock(r, h, 1.0);
@@ -76,7 +76,7 @@ render::LinePlotSpec latch_load_plot(const bodies::DeploymentResult& r) {
     Eigen::VectorXd t(b - a), f(b - a);
     for (size_t k = a; k < b; ++k) {
       t(k - a) = r.time[k] - h.lock_time;
-      f(k - a) = std::abs(h.latch_torque[k]) / h.latch_arm;
+      f(k - a) = h.latch_torque_peak[k] / h.latch_arm;
     }
     plot.series.push_back({h.name, t, f});
   }
@@ -87,7 +87,7 @@ render::LinePlotSpec vibration_decay_plot(const bodies::DeploymentResult& r, dou
   render::LinePlotSpec plot;
   plot.title = "Vibration at the stacks after each latch";
   plot.x_label = "Time since the lock [s]";
-  plot.y_label = "RMS normal motion at the stacks [um]";
+  plot.y_label = "Vibration amplitude at the stacks, RMS [um]";
   plot.log_y = true;
   double longest = 0;
   for (const auto& h : r.hinges) {

@@ -20,7 +20,7 @@ void latch_shock_table(Report& rep, const bodies::DeploymentModel& model, const 
   js["latch_shock"] = summary["hinges"];
   js["plates"] = summary["plates"];
   js["min_clearance_m"] = r.clearance.min_clearance;
-  rep.md << "Latch shock and settling (settling: RMS normal motion at the plate's stacks below the threshold; "
+  rep.md << "Latch shock and settling (settling: the RMS over the plate's stacks of the vibration amplitude below the threshold; "
             "strain: largest outer-fibre principal strain in the plate's hinge region):\n\n"
             "| hinge | peak latch force [N] | latch energy [J] | settling [s] | peak strain | deployed RMS [um] |\n"
             "|---|---|---|---|---|---|\n";
