@@ -61,6 +61,16 @@ StructureSpec flexible_wing(double angle, bool free_base) {
   return s;
 }
 
+// The wing's hinge with a compliant latch: 2e3 N m/rad, no contact damper, 2 mrad play.
+DeploymentHingeSpec& with_compliant_latch(StructureSpec& spec) {
+  auto& h = spec.deployment->hinges[0];
+  h.latch_model = DeploymentHingeSpec::LatchModel::Compliant;
+  h.latch_stiffness = 2e3;
+  h.latch_damping = 0;
+  h.latch_play = 2e-3;
+  return h;
+}
+
 // The full assembly's fixed-interface frequencies, from the truth plant's modal analysis (an independent path).
 Eigen::VectorXd full_fixed_interface_hz(const StructureSpec& spec, int count) {
   TruthPlant plant(build_structure_model(wing_assembly(spec, spec.hinges[0]).spec));
@@ -216,11 +226,7 @@ TEST(FlexibleDeployment, RigidLimitReproducesTheRigidLockTimesAndAngles) {
 
 TEST(FlexibleDeployment, EnergyBalancesWithEveryDamperOffAndTheCompliantLatchHolds) {
   auto spec = flexible_wing(kPi / 2, true);
-  auto& h = spec.deployment->hinges[0];
-  h.latch_model = DeploymentHingeSpec::LatchModel::Compliant;
-  h.latch_stiffness = 2e3;
-  h.latch_damping = 0;
-  h.latch_play = 2e-3;
+  auto& h = with_compliant_latch(spec);
   spec.deployment->flexible->max_modes = 3;
   spec.deployment->end_time = 1.5;
   const DeploymentModel model(spec);
@@ -246,11 +252,7 @@ TEST(FlexibleDeployment, EnergyBalancesWithEveryDamperOffAndTheCompliantLatchHol
 
 TEST(FlexibleDeployment, PeakLatchForceDoesNotDependOnTheOutputInterval) {
   auto spec = flexible_wing(kPi / 2, false);
-  auto& h = spec.deployment->hinges[0];
-  h.latch_model = DeploymentHingeSpec::LatchModel::Compliant;
-  h.latch_stiffness = 2e3;
-  h.latch_damping = 0;
-  h.latch_play = 2e-3;
+  with_compliant_latch(spec);
   spec.deployment->end_time = 1.5;
   DeploymentOptions rigid;
   rigid.rigid_wings = true;
