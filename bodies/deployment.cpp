@@ -10,6 +10,7 @@
 
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -813,9 +814,12 @@ DeploymentResult DeploymentModel::run(const DeploymentOptions& opt) const {
   sample(s);
   SimTK::RungeKuttaMersonIntegrator integ(system);
   integ.setAccuracy(m.dep.accuracy);
-  integ.setReturnEveryInternalStep(true);  // every accepted step reaches track_peaks
+  // Every accepted step reaches track_peaks when there is a peak between samples to hold (compliant latches or
+  // flexible wings); an impact latch's force is an impulse and rigid plates have no strain.
+  const bool hold_peaks = flexible || std::any_of(m.hinges.begin(), m.hinges.end(), [](const HingeData& h) { return h.compliant(); });
+  integ.setReturnEveryInternalStep(hold_peaks);
   SimTK::TimeStepper ts(system, integ);
-  ts.setReportAllSignificantStates(true);  // stepTo returns after each of those steps (and each event)
+  ts.setReportAllSignificantStates(hold_peaks);  // stepTo returns after each of those steps (and each event)
   ts.initialize(s);
   const int steps = static_cast<int>(std::ceil(end_time / m.dep.report_interval - 1e-9));
   double next_progress = 1.0;
