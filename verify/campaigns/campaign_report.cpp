@@ -133,12 +133,12 @@ void CampaignRun::finish(Report& rep) {
       "`examples/campaigns/equinox_day.json` swept with `rtb sweep` (docs/campaigns.md) on this description: {} tasks "
       "({} designs x {} hours of the {}), each the thermal deformation on the design's truth plant, the whole "
       "antenna's surface error about its best-fit paraboloid with Ruze's gain loss at {} GHz{}; {} worker "
-      "processes, {} s. Every row: `{}/results.csv`.\n\n",
+      "process{}, {} s. Every row: `{}/results.csv`.\n\n",
       s.tasks, design_count(c), c.hours.size(), c.seasons.front(), format_number(c.ruze_frequency_hz / 1e9),
       c.adjustment.enabled ? fmt::format(", and {} adjustment of {} on the {} model ({} steps)", c.adjustment.controller,
                                          c.adjustment.plate, model_key_name(c.adjustment.model), c.adjustment.steps)
                            : "",
-      jobs, format_number(s.seconds), kFolder);
+      jobs, jobs == 1 ? "" : "es", format_number(s.seconds), kFolder);
   rep.md << "| design | largest RMS about best-fit paraboloid [um] (hour) | day mean [um] | largest Ruze loss [dB]";
   if (c.adjustment.enabled) {
     rep.md << " | " << c.adjustment.plate << " panel RMS, day mean before / after [um] | largest after [um] (hour) | "
