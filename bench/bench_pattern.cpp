@@ -2,7 +2,8 @@
 // sampled by a 16 128-point product quadrature (the size of the default antenna's surface with 4 x 4 sub-cells),
 // on a 512 x 512 (u, v) grid by FFT (FFTW3; cells of D / 32, so the grid spans +-16 lambda/D in u and v) and by
 // direct summation over +-8 lambda/D (a blocked complex matrix product), and the pattern figures (peak, HPBW,
-// sidelobes) of the deformed and the ideal surface by direct summation.
+// sidelobes) of the deformed and the ideal surface by direct summation, and one cut by the phase recurrence against
+// direct summation.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -59,5 +60,30 @@ void BM_PatternFigures(benchmark::State& state) {
   state.counters["points"] = double(a.field.x.size());
 }
 BENCHMARK(BM_PatternFigures)->Unit(benchmark::kMillisecond);
+
+// One 321-direction cut over +-4 lambda/D (the main job's E-plane cut), by the phase recurrence
+// (gain_along_line, one complex multiply per sample and direction, a reseed every 64) and by direct summation at
+// each direction (gain_at, a sine and cosine per sample and direction): compare the two in the same run.
+constexpr int kCutPoints = 321;
+
+void BM_CutRecurrence(benchmark::State& state) {
+  const auto a = aperture();
+  const double bw = a.field.wavelength / 5.0;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(rtb::rf::gain_along_line(a.field, Eigen::Vector2d::Zero(), Eigen::Vector2d(1, 0), -4 * bw,
+                                                      8 * bw / (kCutPoints - 1), kCutPoints).data());
+}
+BENCHMARK(BM_CutRecurrence)->Unit(benchmark::kMillisecond);
+
+void BM_CutDirect(benchmark::State& state) {
+  const auto a = aperture();
+  const double bw = a.field.wavelength / 5.0;
+  Eigen::VectorXd g(kCutPoints);
+  for (auto _ : state) {
+    for (int k = 0; k < kCutPoints; ++k) g[k] = rtb::rf::gain_at(a.field, -4 * bw + k * (8 * bw / (kCutPoints - 1)), 0);
+    benchmark::DoNotOptimize(g.data());
+  }
+}
+BENCHMARK(BM_CutDirect)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -82,6 +82,56 @@ cd far_field_at(const ApertureField& a, double u, double v) {
 
 double gain_at(const ApertureField& a, double u, double v) { return std::norm(far_field_at(a, u, v)) * gain_scale(a); }
 
+Eigen::VectorXcd far_field_along_line(const ApertureField& a, const Eigen::Vector2d& origin, const Eigen::Vector2d& d,
+                                      double t0, double dt, int n) {
+  if (n < 0) throw InternalError(fmt::format("far_field_along_line: {} directions", n));
+  const double k = 2.0 * M_PI / a.wavelength;
+  const Eigen::Index N = a.x.size();
+  // The terms of the current direction (re, im) and each sample's step factor r_i.
+  const std::size_t ns = static_cast<std::size_t>(N);
+  std::vector<double> zr(ns, 0.0), zi(ns, 0.0), rr(ns, 0.0), ri(ns, 0.0);
+  for (Eigen::Index i = 0; i < N; ++i) {
+    const cd r = std::polar(1.0, k * dt * (d.x() * a.x[i] + d.y() * a.y[i]));
+    rr[std::size_t(i)] = r.real();
+    ri[std::size_t(i)] = r.imag();
+  }
+  Eigen::VectorXcd out(n);
+  for (int m = 0; m < n; ++m) {
+    const double t = t0 + m * dt, u = origin.x() + t * d.x(), v = origin.y() + t * d.y(), ob = obliquity(u, v);
+    if (m % kLineReseed == 0) {
+      // A seed: far_field_at's own terms and sum.
+      cd sum = 0;
+      for (Eigen::Index i = 0; i < N; ++i) {
+        const cd z = a.amplitude[i] * a.area[i] * std::polar(1.0, k * (u * a.x[i] + v * a.y[i] - a.path_error[i]));
+        sum += z;
+        zr[std::size_t(i)] = z.real();
+        zi[std::size_t(i)] = z.imag();
+      }
+      out[m] = ob * sum;
+    } else {
+      double sr = 0, si = 0;
+      for (std::size_t i = 0; i < ns; ++i) {
+        const double xr = zr[i] * rr[i] - zi[i] * ri[i], xi = zr[i] * ri[i] + zi[i] * rr[i];
+        zr[i] = xr;
+        zi[i] = xi;
+        sr += xr;
+        si += xi;
+      }
+      out[m] = ob * cd(sr, si);
+    }
+  }
+  return out;
+}
+
+Eigen::VectorXd gain_along_line(const ApertureField& a, const Eigen::Vector2d& origin, const Eigen::Vector2d& d,
+                                double t0, double dt, int n) {
+  const Eigen::VectorXcd f = far_field_along_line(a, origin, d, t0, dt, n);
+  const double scale = gain_scale(a);
+  Eigen::VectorXd g(n);
+  for (int m = 0; m < n; ++m) g[m] = std::norm(f[m]) * scale;  // as gain_at: the same number at a seed
+  return g;
+}
+
 Eigen::MatrixXd gain_grid_direct(const ApertureField& a, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
   check_aperture(a);
   const double k = 2.0 * M_PI / a.wavelength;

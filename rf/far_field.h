@@ -38,6 +38,24 @@ ApertureField ideal_aperture(const ApertureField& aperture);
 std::complex<double> far_field_at(const ApertureField& aperture, double u, double v);
 double gain_at(const ApertureField& aperture, double u, double v);
 
+// F and G [-, linear] at the n equally spaced directions (u, v)_m = origin + (t0 + m dt) direction, m = 0 .. n-1 (a
+// cut), by the phase recurrence: the phase of sample i advances by the constant k dt (d_u x_i + d_v y_i) per step,
+// so its term is the previous one times r_i = exp(j k dt (d_u x_i + d_v y_i)) (one complex multiply per sample and
+// step instead of a sine and cosine). Every kLineReseed-th direction (m = 0, kLineReseed, ...) is summed exactly as
+// far_field_at sums it (the same terms in the same order, so the same number), which bounds the drift. Drift bound
+// (u = 2^-53 the unit round-off): a rounded complex product is within sqrt(5) u of the exact one (Brent, Percival
+// and Zimmermann, Math. Comp. 76, 2007), r_i from sincos is within 2 sqrt(2) u of its modulus-1 value, and the rounding
+// of its phase k dt (d.x_i) adds 4 u |k dt (d.x_i)|; m steps from a seed therefore move each term by at most
+// m (sqrt(5) + 2 sqrt(2) + 4 max_i |k dt (d.x_i)|) u |w_i| to first order, so
+//   |F_recurrence - F_direct| <= (1 + cos theta) / 2 * (kLineReseed - 1) (5.1 + 4 max_i |k dt (d.x_i)|) u sum_i |w_i|
+// beyond the two summations' own round-off (w_i = a_i A_i, tests/rf/far_field_line_test.cpp). `direction` need
+// not be a unit vector; every direction must have u^2 + v^2 <= 1 (ConfigError otherwise).
+inline constexpr int kLineReseed = 64;
+Eigen::VectorXcd far_field_along_line(const ApertureField& aperture, const Eigen::Vector2d& origin,
+                                      const Eigen::Vector2d& direction, double t0, double dt, int n);
+Eigen::VectorXd gain_along_line(const ApertureField& aperture, const Eigen::Vector2d& origin,
+                                const Eigen::Vector2d& direction, double t0, double dt, int n);
+
 // Gain on the tensor grid (u_a, v_b) by direct summation [-, linear]: rows u, columns v.
 Eigen::MatrixXd gain_grid_direct(const ApertureField& aperture, const Eigen::VectorXd& u, const Eigen::VectorXd& v);
 

@@ -64,14 +64,17 @@ PatternFigures pattern_figures(const ApertureField& a, double bw) {
     throw ConfigError(fmt::format("pattern figures: beamwidth lambda/D = {:.6g} must be in (0, 1/6)", bw));
   auto gain = [&](double u, double v) { return gain_at(a, u, v); };
   PatternFigures p;
-  // Coarse scan, then compass search.
+  // Coarse scan on the 13 x 13 grid (one separable evaluation: a sine and cosine per sample and grid line, not per
+  // grid point), then the compass search from the best grid point, its gain summed directly.
+  Eigen::VectorXd line(13);
+  for (int i = -6; i <= 6; ++i) line[i + 6] = 0.25 * bw * i;
+  const Eigen::MatrixXd coarse = gain_grid_direct(a, line, line);
   Eigen::Vector2d best = Eigen::Vector2d::Zero();
-  double gbest = -1;
-  for (int i = -6; i <= 6; ++i)
-    for (int j = -6; j <= 6; ++j) {
-      const double u = 0.25 * bw * i, v = 0.25 * bw * j, g = gain(u, v);
-      if (g > gbest) { gbest = g; best = {u, v}; }
-    }
+  double gscan = -1;
+  for (int i = 0; i < 13; ++i)
+    for (int j = 0; j < 13; ++j)
+      if (coarse(i, j) > gscan) { gscan = coarse(i, j); best = {line[i], line[j]}; }
+  double gbest = gain(best.x(), best.y());
   for (double h = 0.125 * bw; h > 1e-7 * bw;) {
     bool moved = false;
     for (const auto& d : {Eigen::Vector2d(1, 0), Eigen::Vector2d(-1, 0), Eigen::Vector2d(0, 1), Eigen::Vector2d(0, -1)}) {

@@ -2,6 +2,7 @@
 # law over random surfaces), the FFT against direct summation, the reflector's feed and spillover.
 rtb_test(rf_tests LABEL unit
   SOURCES circular_aperture_test.cpp beam_steering_test.cpp ruze_statistics_test.cpp reflector_feed_test.cpp
+    far_field_line_test.cpp
   LIBS rtb_rf)
 
 # `rtb pattern` on the command line: the JSON keys of docs/pattern.md on the equinox case (one truth-plant solve,

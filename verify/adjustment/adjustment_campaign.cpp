@@ -72,6 +72,11 @@ AdjustmentCampaign::AdjustmentCampaign(bodies::TruthPlant& plant, bodies::Static
   measured_->check_same_structure(plant_, solver_);
 }
 
+const bodies::StaticResult& AdjustmentCampaign::base_equilibrium() {
+  if (!base_equilibrium_) base_equilibrium_ = std::make_shared<const bodies::StaticResult>(solver_.solve(base_));
+  return *base_equilibrium_;
+}
+
 MeasuredInfluence AdjustmentCampaign::influence(const AdjustmentSet& set, ActuatorLoad actuation) {
   if (!all_) all_ = adjustment_set(plant_.model(), "all");
   auto& store = measured_->influence_;
@@ -131,6 +136,10 @@ AdjustmentCase AdjustmentCampaign::run(const std::string& set_name, ControllerKi
   const auto inf = influence(set, o.actuation);
   AdjustmentPlant plant(solver_, plant_.model(), set, base_, o.actuation);
   plant.set_initial_offset(offset_);
+  if (o.actuation == ActuatorLoad::Stack) {
+    base_equilibrium();
+    plant.set_base_equilibrium(base_equilibrium_);
+  }
   const auto limits = plant_force_limits(plant);
   const auto& paper = paper_controller_data();
   // The printed gain's own loop, on the printed Z it was designed for (Table 1, both in the paper's units).

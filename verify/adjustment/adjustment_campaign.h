@@ -87,7 +87,17 @@ class AdjustmentCampaign {
   const bodies::ModelLoadCase& base() const { return base_; }
   // Later runs start from `base`; the measured influence and plate models already built are kept (a campaign
   // over many thermal cases of one design measures them once, about the first base).
-  void set_base(bodies::ModelLoadCase base) { base_ = std::move(base); }
+  void set_base(bodies::ModelLoadCase base) {
+    base_ = std::move(base);
+    base_equilibrium_.reset();
+  }
+  // The equilibrium under the base load alone, solved once on first use and shared by every loop's first step
+  // (and by a refused case's bound); set_base_equilibrium hands in the solver's result for `base()` when the caller
+  // already has it (the same numbers: the solver is a pure function of the load).
+  const bodies::StaticResult& base_equilibrium();
+  void set_base_equilibrium(bodies::StaticResult equilibrium) {
+    base_equilibrium_ = std::make_shared<const bodies::StaticResult>(std::move(equilibrium));
+  }
   // A stress-free normal displacement per model node on top of the base's response (AdjustmentPlant::
   // set_initial_offset; the deployed shape of a deployment run), for later runs.
   void set_initial_offset(Eigen::VectorXd node_offset) { offset_ = std::move(node_offset); }
@@ -97,6 +107,7 @@ class AdjustmentCampaign {
   bodies::StaticSolver& solver_;
   bodies::ModelLoadCase base_;
   Eigen::VectorXd offset_;
+  std::shared_ptr<const bodies::StaticResult> base_equilibrium_;
   std::optional<AdjustmentSet> all_;
   std::shared_ptr<CampaignMeasurements> measured_;
 };

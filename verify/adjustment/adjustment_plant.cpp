@@ -136,7 +136,14 @@ void check_no_clamps(const bodies::StaticResult& r) {
 }  // namespace
 
 bodies::StaticResult AdjustmentPlant::equilibrium(const Eigen::VectorXd& tau) {
-  auto r = solver_.solve(load_for(tau));
+  const auto load = load_for(tau);
+  // Stack actuation adds no load, only voltages: with every voltage the base's, the load is the base itself.
+  if (base_equilibrium_ && actuation_ == ActuatorLoad::Stack && load.actuator_voltage.size() == base_.actuator_voltage.size() &&
+      (load.actuator_voltage.array() == base_.actuator_voltage.array()).all()) {
+    check_no_clamps(*base_equilibrium_);
+    return *base_equilibrium_;
+  }
+  auto r = solver_.solve(load);
   check_no_clamps(r);
   return r;
 }

@@ -11,6 +11,7 @@
 #pragma once
 #include <Eigen/Core>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,10 @@ class AdjustmentPlant {
   // deployed shape a deployment leaves (latch errors, verify/adjustment/deployment_initial_shape.h), superposed on
   // the static response (the actuation acts on the deployed panel as on the nominal one: small rotations).
   void set_initial_offset(Eigen::VectorXd node_offset) { offset_ = std::move(node_offset); }
+  // The equilibrium under the base load alone (the solver's result for `base`), when the caller has it: apply()
+  // and equilibrium() with every actuator of the set at its bias (tau = 0, stack actuation) return it instead of
+  // solving the same load again (the solver is a pure function of the load, so the numbers are the same).
+  void set_base_equilibrium(std::shared_ptr<const bodies::StaticResult> base) { base_equilibrium_ = std::move(base); }
   // The same equilibrium as the solver's full result (every node's displacement, for snapshots).
   bodies::StaticResult equilibrium(const Eigen::VectorXd& tau);
 
@@ -105,6 +110,7 @@ class AdjustmentPlant {
   bodies::ModelLoadCase base_;
   ActuatorLoad actuation_;
   Eigen::VectorXd offset_;
+  std::shared_ptr<const bodies::StaticResult> base_equilibrium_;
 };
 
 // "stack" or "nodal"; throws ConfigError naming the accepted keys otherwise.

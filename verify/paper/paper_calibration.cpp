@@ -45,9 +45,10 @@ void add_z_rows(PaperCalibration& c, const Eigen::MatrixXd& table1_um) {
 // The adjustment from `base`: LQR on the measured Z with the description's stacks. `primary`: the case whose
 // adjustment count and clipping the calibration reports.
 void add_adjustment_rows(PaperCalibration& c, bodies::TruthPlant& plant, bodies::StaticSolver& solver, const bodies::ModelLoadCase& base,
-                         const std::string& plate, const std::string& label, int max_adjustments, bool primary,
-                         std::shared_ptr<CampaignMeasurements> shared) {
+                         const bodies::StaticResult& base_equilibrium, const std::string& plate, const std::string& label,
+                         int max_adjustments, bool primary, std::shared_ptr<CampaignMeasurements> shared) {
   AdjustmentCampaign campaign(plant, solver, base, std::move(shared));
+  campaign.set_base_equilibrium(base_equilibrium);
   AdjustmentCaseOptions options;
   options.loop.max_steps = max_adjustments;
   const auto run = campaign.run(plate, ControllerKind::Lqr, ModelKey::Measured, options);
@@ -88,7 +89,8 @@ double matrix_correlation(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
 }
 
 PaperCalibration paper_calibration(bodies::TruthPlant& plant, bodies::StaticSolver& solver, const std::string& plate,
-                                   int max_adjustments, std::shared_ptr<CampaignMeasurements> shared) {
+                                   int max_adjustments, std::shared_ptr<CampaignMeasurements> shared,
+                                   const bodies::ModelLoadCase* noon, const bodies::StaticResult* noon_equilibrium) {
   if (!shared) shared = std::make_shared<CampaignMeasurements>();  // one influence measurement for both hours
   const auto& model = plant.model();
   if (!model.spec.find_plate(plate)) throw ConfigError("calibration: the description has no plate '" + plate + "'");
@@ -116,15 +118,16 @@ PaperCalibration paper_calibration(bodies::TruthPlant& plant, bodies::StaticSolv
   // vernal equinox" is not stated; GEO eclipses happen only in the equinox seasons), and the adjustment from each.
   for (const auto& [hour, label] : {std::pair{kEquinoxHour, std::string("equinox 12 h")},
                                     std::pair{kEclipseHour, std::string("equinox 0 h (eclipse)")}}) {
-    const auto base = equinox_load_case(model, hour);
-    const auto r0 = solver.solve(base);
+    const bool known = hour == kEquinoxHour && noon && noon_equilibrium;
+    const auto base = known ? *noon : equinox_load_case(model, hour);
+    const auto r0 = known ? *noon_equilibrium : solver.solve(base);
     const Eigen::VectorXd w = actuator_node_normal_displacement(model, acts, r0.displacement);
     const auto panel = plate_surface_error(model, r0.displacement, model.plate_index(plate));
     c.rows.push_back({label + ": RMS at the eight nodes", "um", kPaperNodeRmsUm, rms(w) * 1e6, ""});
     c.rows.push_back({label + ": RMS over the panel", "um", kPaperPanelRmsUm, panel.rms * 1e6, ""});
     c.rows.push_back({label + ": largest node displacement", "um", kPaperLargestNodeUm, w.cwiseAbs().maxCoeff() * 1e6,
                       "paper: more than 90"});
-    add_adjustment_rows(c, plant, solver, base, plate, label, max_adjustments, hour == kEquinoxHour, shared);
+    add_adjustment_rows(c, plant, solver, base, r0, plate, label, max_adjustments, hour == kEquinoxHour, shared);
   }
   return c;
 }

@@ -10,7 +10,8 @@ void calibration_section(Report& rep, ReportContext& ctx, const std::string& pla
   rep.md << "## Calibration against the paper\n\n";
   try {
     Report::progress("calibration: nodal influence, equinox deformation and adjustment of " + plate);
-    const auto c = paper_calibration(ctx.plant, ctx.solver, plate, 5, ctx.measurements);
+    // The noon case and its equilibrium are the context's (the thermal section's): computed once.
+    const auto c = paper_calibration(ctx.plant, ctx.solver, plate, 5, ctx.measurements, &ctx.equinox(), &ctx.thermal());
     rep.json["calibration"] = calibration_json(c);
     rep.md << "Each figure the paper prints about its lower-left plate beside RTB's on this antenna "
               "(docs/paper-calibration.md; `rtb calibrate`).\n\n"

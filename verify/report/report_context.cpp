@@ -63,7 +63,12 @@ AdjustmentCampaign& ReportContext::campaign(Stroke stroke) {
   auto& c = campaign_[stroke == Stroke::Stacks ? 0 : 1];
   // The same structure either way (the stroke limit enters neither the stiffness nor an in-range probe): one
   // store of measurements.
-  if (!c) c = std::make_unique<AdjustmentCampaign>(plant_of(stroke), solver_of(stroke), equinox(), measurements);
+  if (!c) {
+    c = std::make_unique<AdjustmentCampaign>(plant_of(stroke), solver_of(stroke), equinox(), measurements);
+    // Every loop's first step is the base equilibrium: the description's plant has it already (the thermal
+    // section's); the plant with the stroke limit lifted solves it once, on first use.
+    if (stroke == Stroke::Stacks) c->set_base_equilibrium(thermal());
+  }
   return *c;
 }
 

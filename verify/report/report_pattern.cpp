@@ -333,7 +333,8 @@ void pattern_section(Report& rep, ReportContext& ctx) {
     Report::progress("far-field pattern: (u, v) map, " + st.label);
     const std::string name = "pattern_map_" + st.key + ".png";
     write_pattern_map(rep.dir / name,
-                      pattern_map_from_normals(model, st.normal, image_ghz * 1e9, kDefaultEdgeTaperDb, kSubdivisions),
+                      pattern_map_from_normals(model, st.normal, image_ghz * 1e9, kDefaultEdgeTaperDb, kSubdivisions,
+                                               &found.at(st.key)[image_f].pattern),
                       st.label);
     rep.file(name, fmt::format("Pattern over (u, v) at {:.6g} GHz, {}", image_ghz, st.label));
   }

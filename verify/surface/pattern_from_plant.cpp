@@ -114,14 +114,18 @@ PatternAtFrequency pattern_of(const rf::ReflectorSurface& surface, const Pattern
     cut.angle_deg.resize(n);
     cut.ideal_db.resize(n);
     cut.deformed_db.resize(n);
+    // The n directions t = -4 .. 4 beamwidths along the axis, by the phase recurrence (rf/far_field.h).
+    const Eigen::Vector2d d = axis == 0 ? Eigen::Vector2d(1, 0) : Eigen::Vector2d(0, 1);
+    const double t0 = -4.0 * bw, dt = 8.0 * bw / (n - 1);
+    const Eigen::VectorXd gi = rf::gain_along_line(ideal, c, d, t0, dt, n);
+    const Eigen::VectorXd gd = rf::gain_along_line(ap.field, c, d, t0, dt, n);
     for (int k = 0; k < n; ++k) {
       const double t = (-4.0 + 8.0 * k / (n - 1)) * bw;
-      const Eigen::Vector2d uv = c + (axis == 0 ? Eigen::Vector2d(t, 0) : Eigen::Vector2d(0, t));
       cut.angle_deg[k] = std::asin(t) * 180.0 / M_PI;
       const double g0 = out.pattern.ideal.peak_gain;
       // Floor at -80 dB: an exact null of the ideal pattern has no logarithm.
-      cut.ideal_db[k] = 10.0 * std::log10(std::max(rf::gain_at(ideal, uv.x(), uv.y()) / g0, 1e-8));
-      cut.deformed_db[k] = 10.0 * std::log10(std::max(rf::gain_at(ap.field, uv.x(), uv.y()) / g0, 1e-8));
+      cut.ideal_db[k] = 10.0 * std::log10(std::max(gi[k] / g0, 1e-8));
+      cut.deformed_db[k] = 10.0 * std::log10(std::max(gd[k] / g0, 1e-8));
     }
     out.cuts.push_back(std::move(cut));
   }
@@ -142,13 +146,14 @@ PatternAtFrequency pattern_at_frequency_from_normals(const bodies::StructureMode
 }
 
 PatternMap pattern_map_from_normals(const bodies::StructureModel& model, const Eigen::VectorXd& normal, double frequency_hz,
-                                    double edge_taper_db, int subdivisions, int points, double half_width) {
+                                    double edge_taper_db, int subdivisions, const rf::PatternComparison* figures,
+                                    int points, double half_width) {
   if (points < 2 || !(half_width > 0))
     throw InternalError(fmt::format("pattern map: {} points over +-{:.6g} beamwidths", points, half_width));
   const auto surface = plant_reflector_surface_from_normals(model, normal, frequency_hz, edge_taper_db, subdivisions);
   const auto ap = rf::reflector_aperture(surface);
   const double bw = ap.field.wavelength / surface.aperture_diameter;
-  const auto cmp = rf::compare_with_ideal(ap.field, bw);
+  const auto cmp = figures ? *figures : rf::compare_with_ideal(ap.field, bw);
   PatternMap map;
   map.frequency_hz = frequency_hz;
   map.gain_loss_db = cmp.gain_loss_db;

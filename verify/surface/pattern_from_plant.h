@@ -82,8 +82,11 @@ struct PatternMap {
   Eigen::MatrixXd gain_db;  // rows u, columns v
   double gain_loss_db = 0;  // of the deformed peak (for the title)
 };
+// `figures`: the figures of the same surface at the same frequency (pattern_at_frequency_from_normals' `pattern`)
+// when the caller has them, the ideal peak and the gain loss taken from there (null: found here).
 PatternMap pattern_map_from_normals(const bodies::StructureModel& model, const Eigen::VectorXd& normal, double frequency_hz,
-                                    double edge_taper_db, int subdivisions = 4, int points = 129, double half_width = 4.0);
+                                    double edge_taper_db, int subdivisions = 4, const rf::PatternComparison* figures = nullptr,
+                                    int points = 129, double half_width = 4.0);
 // A PNG of the map (render/map_plot.h) in the angles asin(u), asin(v) [mdeg] with a dB colour bar from -40 dB.
 void write_pattern_map(const std::filesystem::path& file, const PatternMap& map, const std::string& state);
 
