@@ -90,7 +90,7 @@ double matrix_correlation(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
 
 PaperCalibration paper_calibration(bodies::TruthPlant& plant, bodies::StaticSolver& solver, const std::string& plate,
                                    int max_adjustments, std::shared_ptr<CampaignMeasurements> shared,
-                                   const bodies::ModelLoadCase* noon, const bodies::StaticResult* noon_equilibrium) {
+                                   const CalibrationKnown& known) {
   if (!shared) shared = std::make_shared<CampaignMeasurements>();  // one influence measurement for both hours
   const auto& model = plant.model();
   if (!model.spec.find_plate(plate)) throw ConfigError("calibration: the description has no plate '" + plate + "'");
@@ -111,16 +111,19 @@ PaperCalibration paper_calibration(bodies::TruthPlant& plant, bodies::StaticSolv
   // Table 1: nodal influence, 100 N per node (the measured influence level, plate_models.h).
   constexpr double probe = 100.0;
   const Eigen::MatrixXd unit = probe * Eigen::MatrixXd::Identity(Eigen::Index(acts.size()), Eigen::Index(acts.size()));
-  c.z_nodal = truth_response(solver, model, acts, unit, ActuatorLoad::Nodal) / probe;
+  if (known.z_nodal && (known.z_nodal->rows() != Eigen::Index(acts.size()) || known.z_nodal->cols() != Eigen::Index(acts.size())))
+    throw InternalError("calibration: the nodal Z handed in is not " + std::to_string(acts.size()) + " x " +
+                        std::to_string(acts.size()));
+  c.z_nodal = known.z_nodal ? *known.z_nodal : Eigen::MatrixXd(truth_response(solver, model, acts, unit, ActuatorLoad::Nodal) / probe);
   add_z_rows(c, paper.Z);
 
   // The vernal-equinox deformation at RTB's reference hour (noon) and in the eclipse (the paper's "moment of the
   // vernal equinox" is not stated; GEO eclipses happen only in the equinox seasons), and the adjustment from each.
   for (const auto& [hour, label] : {std::pair{kEquinoxHour, std::string("equinox 12 h")},
                                     std::pair{kEclipseHour, std::string("equinox 0 h (eclipse)")}}) {
-    const bool known = hour == kEquinoxHour && noon && noon_equilibrium;
-    const auto base = known ? *noon : equinox_load_case(model, hour);
-    const auto r0 = known ? *noon_equilibrium : solver.solve(base);
+    const bool noon = hour == kEquinoxHour && known.noon && known.noon_equilibrium;
+    const auto base = noon ? *known.noon : equinox_load_case(model, hour);
+    const auto r0 = noon ? *known.noon_equilibrium : solver.solve(base);
     const Eigen::VectorXd w = actuator_node_normal_displacement(model, acts, r0.displacement);
     const auto panel = plate_surface_error(model, r0.displacement, model.plate_index(plate));
     c.rows.push_back({label + ": RMS at the eight nodes", "um", kPaperNodeRmsUm, rms(w) * 1e6, ""});

@@ -44,13 +44,18 @@ double matrix_correlation(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b);
 // The table on `plate` (which must have eight actuators, in the paper's order as named). Throws ConfigError
 // when the plate is missing or has another number of actuators.
 // `shared`: measurements shared with other adjustment campaigns on this plant (verify/adjustment/adjustment_campaign.h).
-// `noon`, `noon_equilibrium`: the equinox load case at RTB's reference hour (equinox_load_case(model)) and the
-// solver's equilibrium under it, when the caller has them (the main job's context): used instead of computing the
-// same case and solve again.
+// What the caller may have computed already on the same plant (the main job's context), used instead of computing
+// it again (null: computed here): the equinox load case at RTB's reference hour (equinox_load_case(model)) and the
+// solver's equilibrium under it, and the plate's nodal Z (PlateModels::measured_nodal of `plate`: the same probe
+// and solves as the calibration's own).
+struct CalibrationKnown {
+  const bodies::ModelLoadCase* noon = nullptr;
+  const bodies::StaticResult* noon_equilibrium = nullptr;
+  const Eigen::MatrixXd* z_nodal = nullptr;
+};
 PaperCalibration paper_calibration(bodies::TruthPlant& plant, bodies::StaticSolver& solver, const std::string& plate = "lower_left",
                                    int max_adjustments = 5, std::shared_ptr<CampaignMeasurements> shared = nullptr,
-                                   const bodies::ModelLoadCase* noon = nullptr,
-                                   const bodies::StaticResult* noon_equilibrium = nullptr);
+                                   const CalibrationKnown& known = {});
 
 std::string calibration_markdown(const PaperCalibration& c);
 nlohmann::json calibration_json(const PaperCalibration& c);

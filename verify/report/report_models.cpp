@@ -39,7 +39,7 @@ void plate_models_section(Report& rep, ReportContext& ctx, const std::string& pl
     return;
   }
   Report::progress("approximate models of " + plate + " (modes, paper model, measured influence matrix)");
-  ctx.plate_models = ctx.measurements->plate_models(ctx.plant, ctx.solver, plate, 40);
+  ctx.plate_models = ctx.measurements->plate_models(ctx.plant, ctx.solver, plate, kPlateModelModes);
   const PlateModels& pm = *ctx.plate_models;
   const int S = int(pm.actuators.size());
   Report::progress("Table 2 procedure on " + plate + ": forced cases on the truth plant, both load definitions");

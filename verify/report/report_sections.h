@@ -10,6 +10,10 @@
 
 namespace rtb::verify {
 
+// Modes exported for the approximate models of the compared plate (the approximate-models section's, which the
+// calibration shares).
+inline constexpr int kPlateModelModes = 40;
+
 void structure_section(Report& rep, ReportContext& ctx);
 void validation_section(Report& rep);
 // The calibration table against the paper's printed figures on `plate` (verify/paper/paper_calibration.h).
