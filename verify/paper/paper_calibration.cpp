@@ -45,9 +45,10 @@ void add_z_rows(PaperCalibration& c, const Eigen::MatrixXd& table1_um) {
 // The adjustment from `base`: LQR on the measured Z with the description's stacks. `primary`: the case whose
 // adjustment count and clipping the calibration reports.
 void add_adjustment_rows(PaperCalibration& c, bodies::TruthPlant& plant, bodies::StaticSolver& solver, const bodies::ModelLoadCase& base,
-                         const std::string& plate, const std::string& label, int max_adjustments, bool primary,
-                         std::shared_ptr<CampaignMeasurements> shared) {
+                         const bodies::StaticResult& base_equilibrium, const std::string& plate, const std::string& label,
+                         int max_adjustments, bool primary, std::shared_ptr<CampaignMeasurements> shared) {
   AdjustmentCampaign campaign(plant, solver, base, std::move(shared));
+  campaign.set_base_equilibrium(base_equilibrium);
   AdjustmentCaseOptions options;
   options.loop.max_steps = max_adjustments;
   const auto run = campaign.run(plate, ControllerKind::Lqr, ModelKey::Measured, options);
@@ -88,7 +89,8 @@ double matrix_correlation(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
 }
 
 PaperCalibration paper_calibration(bodies::TruthPlant& plant, bodies::StaticSolver& solver, const std::string& plate,
-                                   int max_adjustments, std::shared_ptr<CampaignMeasurements> shared) {
+                                   int max_adjustments, std::shared_ptr<CampaignMeasurements> shared,
+                                   const CalibrationKnown& known) {
   if (!shared) shared = std::make_shared<CampaignMeasurements>();  // one influence measurement for both hours
   const auto& model = plant.model();
   if (!model.spec.find_plate(plate)) throw ConfigError("calibration: the description has no plate '" + plate + "'");
@@ -109,22 +111,26 @@ PaperCalibration paper_calibration(bodies::TruthPlant& plant, bodies::StaticSolv
   // Table 1: nodal influence, 100 N per node (the measured influence level, plate_models.h).
   constexpr double probe = 100.0;
   const Eigen::MatrixXd unit = probe * Eigen::MatrixXd::Identity(Eigen::Index(acts.size()), Eigen::Index(acts.size()));
-  c.z_nodal = truth_response(solver, model, acts, unit, ActuatorLoad::Nodal) / probe;
+  if (known.z_nodal && (known.z_nodal->rows() != Eigen::Index(acts.size()) || known.z_nodal->cols() != Eigen::Index(acts.size())))
+    throw InternalError("calibration: the nodal Z handed in is not " + std::to_string(acts.size()) + " x " +
+                        std::to_string(acts.size()));
+  c.z_nodal = known.z_nodal ? *known.z_nodal : Eigen::MatrixXd(truth_response(solver, model, acts, unit, ActuatorLoad::Nodal) / probe);
   add_z_rows(c, paper.Z);
 
   // The vernal-equinox deformation at RTB's reference hour (noon) and in the eclipse (the paper's "moment of the
   // vernal equinox" is not stated; GEO eclipses happen only in the equinox seasons), and the adjustment from each.
   for (const auto& [hour, label] : {std::pair{kEquinoxHour, std::string("equinox 12 h")},
                                     std::pair{kEclipseHour, std::string("equinox 0 h (eclipse)")}}) {
-    const auto base = equinox_load_case(model, hour);
-    const auto r0 = solver.solve(base);
+    const bool noon = hour == kEquinoxHour && known.noon && known.noon_equilibrium;
+    const auto base = noon ? *known.noon : equinox_load_case(model, hour);
+    const auto r0 = noon ? *known.noon_equilibrium : solver.solve(base);
     const Eigen::VectorXd w = actuator_node_normal_displacement(model, acts, r0.displacement);
     const auto panel = plate_surface_error(model, r0.displacement, model.plate_index(plate));
     c.rows.push_back({label + ": RMS at the eight nodes", "um", kPaperNodeRmsUm, rms(w) * 1e6, ""});
     c.rows.push_back({label + ": RMS over the panel", "um", kPaperPanelRmsUm, panel.rms * 1e6, ""});
     c.rows.push_back({label + ": largest node displacement", "um", kPaperLargestNodeUm, w.cwiseAbs().maxCoeff() * 1e6,
                       "paper: more than 90"});
-    add_adjustment_rows(c, plant, solver, base, plate, label, max_adjustments, hour == kEquinoxHour, shared);
+    add_adjustment_rows(c, plant, solver, base, r0, plate, label, max_adjustments, hour == kEquinoxHour, shared);
   }
   return c;
 }
