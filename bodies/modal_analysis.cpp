@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <random>
+#include <stdexcept>
 #include <string>
 
 #include "bodies/plate_mesher.h"
@@ -94,8 +95,15 @@ ModalSolution solve_lowest_modes(const SpMat& K, const SpMat& M, const ModalOpti
   Eigen::VectorXd v0(n);
   for (int i = 0; i < n; ++i) v0[i] = double(gen()) / 4294967296.0 - 0.5;
   eigs.init(v0.data());
-  const int nconv = int(eigs.compute(Spectra::SortRule::LargestMagn, options.max_iterations, options.tolerance,
-                                     Spectra::SortRule::SmallestAlge));
+  int nconv = 0;
+  try {  // Spectra reports a failed inner (tridiagonal) decomposition, on a non-finite Krylov basis, by an exception
+    nconv = int(eigs.compute(Spectra::SortRule::LargestMagn, options.max_iterations, options.tolerance,
+                             Spectra::SortRule::SmallestAlge));
+  } catch (const std::runtime_error& e) {
+    throw SolverError(std::string("modal analysis: the eigensolver failed (") + e.what() +
+                      "): the stiffness or mass matrix lost every digit; check the description's material and section "
+                      "values");
+  }
   s.iterations = int(eigs.num_iterations());
   if (eigs.info() != Spectra::CompInfo::Successful || nconv < nev) {
     throw SolverError("modal analysis: Spectra converged " + std::to_string(nconv) + " of " + std::to_string(nev) +

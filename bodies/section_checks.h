@@ -5,12 +5,13 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/number_format.h"
 
 namespace rtb::bodies::detail {
 
 inline void require_positive(double v, const char* what, const char* fn) {
   if (!(v > 0.0) || !std::isfinite(v))
-    throw ConfigError(std::string(fn) + ": " + what + " must be a positive finite number (got " + std::to_string(v) +
+    throw ConfigError(std::string(fn) + ": " + what + " must be a positive finite number (got " + format_number(v, 6) +
                       ")");
 }
 

@@ -74,9 +74,18 @@ void check_range(double v, double limit, const std::string& path, const char* un
   }
 }
 
+// A value that must lie within [floor, limit] (both positive): outside, the message gives the range.
+void check_within(double v, double floor, double limit, const std::string& path, const char* unit, const char* what) {
+  if (!(v >= floor && v <= limit)) {
+    throw ConfigError(fmt::format("{}: {:.6g} {} is outside [{:.6g}, {:.6g}] {}, the range of {} (docs/errors.md); check "
+                                  "the value and its unit",
+                                  path, v, unit, floor, limit, unit, what));
+  }
+}
+
 void check_layer(const IsotropicLayer& l, const std::string& path) {
-  check_range(l.E, kMaxModulus, path + ".E_Pa", "Pa", "a modulus");
-  check_range(l.thickness, kMaxSectionSize, path + ".thickness_m", "m", "a thickness");
+  check_within(l.E, kMinModulus, kMaxModulus, path + ".E_Pa", "Pa", "a modulus");
+  check_within(l.thickness, kMinLayerThickness, kMaxSectionSize, path + ".thickness_m", "m", "a thickness");
   check_range(l.density, kMaxDensity, path + ".density_kg_m3", "kg/m^3", "a density");
   check_range(l.cte, kMaxCte, path + ".cte_per_K", "1/K", "a CTE");
 }
@@ -86,26 +95,29 @@ void check_materials(const StructureSpec& s) {
     const std::string path = "plate_materials." + name;
     check_layer(m.layer, path + (m.kind == PlateMaterial::Kind::Sandwich ? ".face" : ".layer"));
     if (m.kind == PlateMaterial::Kind::Sandwich) {
-      check_range(m.core.G_L, kMaxModulus, path + ".core.G_L_Pa", "Pa", "a modulus");
-      check_range(m.core.G_W, kMaxModulus, path + ".core.G_W_Pa", "Pa", "a modulus");
+      check_within(m.core.G_L, kMinModulus, kMaxModulus, path + ".core.G_L_Pa", "Pa", "a modulus");
+      check_within(m.core.G_W, kMinModulus, kMaxModulus, path + ".core.G_W_Pa", "Pa", "a modulus");
       check_range(m.core.density, kMaxDensity, path + ".core.density_kg_m3", "kg/m^3", "a density");
-      check_range(m.core.thickness, kMaxSectionSize, path + ".core.thickness_m", "m", "a thickness");
+      check_within(m.core.thickness, kMinLayerThickness, kMaxSectionSize, path + ".core.thickness_m", "m", "a thickness");
       check_range(m.core.cte, kMaxCte, path + ".core.cte_per_K", "1/K", "a CTE");
     }
   }
   for (const auto& [name, m] : s.beam_materials) {
     const std::string path = "beam_materials." + name;
-    check_range(m.E, kMaxModulus, path + ".E_Pa", "Pa", "a modulus");
-    check_range(m.G, kMaxModulus, path + ".G_Pa", "Pa", "a modulus");
+    check_within(m.E, kMinModulus, kMaxModulus, path + ".E_Pa", "Pa", "a modulus");
+    check_within(m.G, kMinModulus, kMaxModulus, path + ".G_Pa", "Pa", "a modulus");
     check_range(m.density, kMaxDensity, path + ".density_kg_m3", "kg/m^3", "a density");
     check_range(m.cte, kMaxCte, path + ".cte_per_K", "1/K", "a CTE");
-    check_range(m.height, kMaxSectionSize, path + ".height_m", "m", "a section dimension");
-    check_range(m.width, kMaxSectionSize, path + ".width_m", "m", "a section dimension");
-    check_range(m.wall, kMaxSectionSize, path + ".wall_m", "m", "a section dimension");
+    check_within(m.height, kMinSectionSize, kMaxSectionSize, path + ".height_m", "m", "a section dimension");
+    check_within(m.width, kMinSectionSize, kMaxSectionSize, path + ".width_m", "m", "a section dimension");
+    if (m.section == BeamMaterial::Section::Box) {
+      check_within(m.wall, kMinWall, kMaxSectionSize, path + ".wall_m", "m", "a box wall");
+    }
   }
   for (const auto& [name, p] : s.piezos) {
     const std::string path = "piezo_stacks." + name;
-    check_range(p.stiffness, kMaxStackStiffness, path + ".stiffness_N_per_m", "N/m", "a stack stiffness");
+    check_within(p.stiffness, kMinStackStiffness, kMaxStackStiffness, path + ".stiffness_N_per_m", "N/m",
+                 "a stack stiffness");
     check_range(p.d33, kMaxD33, path + ".d33_m_per_V", "m/V", "a piezoelectric coefficient");
     check_range(p.voltage_min, kMaxVoltage, path + ".voltage_min_V", "V", "a voltage");
     check_range(p.voltage_max, kMaxVoltage, path + ".voltage_max_V", "V", "a voltage");
@@ -114,8 +126,8 @@ void check_materials(const StructureSpec& s) {
   }
   for (std::size_t i = 0; i < s.mounts.size(); ++i) {
     for (std::size_t k = 0; k < s.mounts[i].springs.size(); ++k) {
-      check_range(s.mounts[i].springs[k].stiffness, kMaxStackStiffness,
-                  fmt::format("mounts[{}].springs[{}].stiffness_N_per_m", i, k), "N/m", "a spring stiffness");
+      check_within(s.mounts[i].springs[k].stiffness, kMinSpringStiffness, kMaxStackStiffness,
+                   fmt::format("mounts[{}].springs[{}].stiffness_N_per_m", i, k), "N/m", "a spring stiffness");
     }
   }
 }

@@ -26,6 +26,21 @@ inline constexpr double kMaxDensity = 1e5;        // [kg/m^3]
 inline constexpr double kMaxSectionSize = 10;     // [m]
 inline constexpr double kMaxCte = 1e-3;           // [1/K]
 inline constexpr double kMaxStackStiffness = 1e12;  // [N/m]
+// The floors of the same values: below them an element's stiffness falls under 1e-10 of its neighbours' (the
+// static solver's singularity test, static_solver.cpp), so `rtb static` sees a mechanism where `config --check`
+// saw a supported structure, or Newton stalls (a honeycomb core of G = 1 Pa). Each floor is the smallest value
+// found to run `rtb static` and `rtb modes` on the default antenna, divided by ten or more, and lies far below
+// any structural material or part: moduli from 1e5 Pa (a tenth of a soft elastomer's 1e6 Pa; the truss at G =
+// 1 Pa was a mechanism, 1e3 Pa ran), plate layer thicknesses from 1e-5 m (a third of a 30 um thin ply; 1e-6 m
+// ran), beam section widths and heights from 1e-3 m (a 1 mm rod; the truss at 0.1 mm was a mechanism) and box
+// walls from 1e-4 m, stack stiffness from 1e5 N/m (a hundredth of the smallest multilayer stack's 10 N/um; 1e3
+// N/m ran, 1e-3 N/m was a mechanism) and mount springs from 1e3 N/m (1e2 ran, 1e-3 was a mechanism).
+inline constexpr double kMinModulus = 1e5;            // [Pa]
+inline constexpr double kMinLayerThickness = 1e-5;    // [m]
+inline constexpr double kMinSectionSize = 1e-3;       // [m]
+inline constexpr double kMinWall = 1e-4;              // [m]
+inline constexpr double kMinStackStiffness = 1e5;     // [N/m]
+inline constexpr double kMinSpringStiffness = 1e3;    // [N/m]
 // Beyond these the products of the stack law (n d33 V K_T, paper Eq. 15-17), the loads and the thermal network
 // overflow or lose every digit (the plant reports non-finite forces): d33 up to 1e-7 m/V (forty times the 2.5e-9 of
 // PMN-PT single crystals, the largest piezoelectric coefficient in use), voltages within +-1e10 V (room for the

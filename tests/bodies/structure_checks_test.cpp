@@ -83,10 +83,51 @@ TEST(BodiesStructureChecks, CoordinatesBeyondTheBoundAreRefused) {
 TEST(BodiesStructureChecks, MaterialAndSectionValuesBeyondPhysicalRangesAreRefused) {
   auto spec = default_antenna_spec();
   spec.beam_materials.begin()->second.height = 2147483648.0;  // a mutated height of 2^31 m
-  expect_refused(spec, {("beam_materials." + spec.beam_materials.begin()->first + ".height_m").c_str(), "10 m"});
+  expect_refused(spec, {("beam_materials." + spec.beam_materials.begin()->first + ".height_m").c_str(), "[0.001, 10] m"});
   spec = default_antenna_spec();
   spec.plate_materials.begin()->second.layer.E = 1e300;
-  expect_refused(spec, {("plate_materials." + spec.plate_materials.begin()->first).c_str(), "E_Pa", "1e+13 Pa"});
+  expect_refused(spec, {("plate_materials." + spec.plate_materials.begin()->first).c_str(), "E_Pa", "1e+13] Pa"});
+}
+
+// The floors (structure_checks.h): a value below one made `rtb static` see a mechanism (or Newton stall) on a
+// description `config --check` accepted. Each is refused naming its key and its range; the floors themselves pass.
+TEST(BodiesStructureChecks, MaterialAndSectionValuesBelowTheFloorsAreRefused) {
+  const auto base = default_antenna_spec();
+  auto spec = base;
+  spec.beam_materials.begin()->second.G = 1.0;  // the truss was a mechanism at G = 1 Pa
+  expect_refused(spec, {"G_Pa", "[100000, 1e+13] Pa"});
+  spec = base;
+  spec.plate_materials.begin()->second.core.G_L = 1e-300;  // `rtb static` ran for more than 300 s on it
+  expect_refused(spec, {"core.G_L_Pa", "a modulus"});
+  spec = base;
+  spec.plate_materials.begin()->second.layer.thickness = 1e-300;
+  expect_refused(spec, {"face.thickness_m", "[1e-05, 10] m"});
+  spec = base;
+  auto& beam = spec.beam_materials.begin()->second;
+  beam.width = beam.height = 1e-4;
+  beam.wall = 2.5e-5;
+  expect_refused(spec, {"height_m", "[0.001, 10] m"});
+  spec = base;
+  spec.piezos.begin()->second.stiffness = 1e-3;
+  expect_refused(spec, {"stiffness_N_per_m", "a stack stiffness"});
+  spec = base;
+  spec.mounts[3].springs[0].stiffness = 1e-3;
+  expect_refused(spec, {"mounts[3].springs[0].stiffness_N_per_m", "[1000, 1e+12] N/m"});
+  spec = base;  // every floor at once builds (the default's values lie above them)
+  for (auto& [name, m] : spec.plate_materials) {
+    m.layer.E = m.core.G_L = m.core.G_W = kMinModulus;
+    m.layer.thickness = m.core.thickness = kMinLayerThickness;
+  }
+  for (auto& [name, m] : spec.beam_materials) {
+    m.E = m.G = kMinModulus;
+    m.width = m.height = kMinSectionSize;
+    m.wall = kMinWall;
+  }
+  for (auto& [name, p] : spec.piezos) p.stiffness = kMinStackStiffness;
+  for (auto& mount : spec.mounts) {
+    for (auto& k : mount.springs) k.stiffness = kMinSpringStiffness;
+  }
+  EXPECT_NO_THROW(build_structure_model(spec));
 }
 
 // Values found by setting every numeric key of the default antenna to +-1e300 that passed the check and then made

@@ -179,6 +179,51 @@ TEST(SpecJson, UnreadableFileIsNamedAsSuch) {
   if (readable) GTEST_SKIP() << "running as root: every file is readable";
 }
 
+// Bad inputs of the kinds a user makes, each refused naming the item (docs/errors.md): a document that is not an
+// object, an empty file, duplicate names, a plate of three corners, a member between one node, an actuator on a
+// missing node or plate, wrong types and an empty required array element. A UTF-8 byte-order mark is not an error
+// (RFC 8259 lets a parser ignore it; nlohmann skips it), so the default antenna with one still parses.
+TEST(SpecJson, AuditedBadInputsNameTheItem) {
+  EXPECT_THROW(
+      {
+        try {
+          parse_structure_spec("[1, 2, 3]", "array.json");
+        } catch (const ConfigError& e) {
+          EXPECT_NE(std::string(e.what()).find("array.json: the document: expected an object, found array"),
+                    std::string::npos) << e.what();
+          throw;
+        }
+      },
+      ConfigError);
+  EXPECT_THROW(parse_structure_spec("", "empty.json"), ConfigError);
+  auto doc = default_doc();
+  doc["plates"][1]["name"] = "retainer";
+  expect_error(doc, {"plates[1].name", "duplicate plate name 'retainer'"});
+  doc = default_doc();
+  doc["actuators"][1]["name"] = doc["actuators"][0]["name"];
+  expect_error(doc, {"actuators[1].name", "duplicate actuator name"});
+  doc = default_doc();
+  doc["plates"][0]["corners_m"].erase(3);
+  expect_error(doc, {"plates[0].corners_m", "expected four [x, y] corners"});
+  doc = default_doc();
+  doc["truss"]["members"][0]["to"] = doc["truss"]["members"][0]["from"];
+  expect_error(doc, {"truss.members[0].to", "two different nodes"});
+  doc = default_doc();
+  doc["actuators"][0]["truss_node"] = "nowhere";
+  expect_error(doc, {"actuators[0].truss_node", "no truss node named 'nowhere'"});
+  doc = default_doc();
+  doc["actuators"][0]["plate"] = "nowhere";
+  expect_error(doc, {"actuators[0].plate", "no plate named 'nowhere'"});
+  doc = default_doc();
+  doc["plates"][0]["divisions"] = "8x28";
+  expect_error(doc, {"plates[0].divisions", "two integers"});
+  doc = default_doc();
+  doc["plate_materials"]["reflector_sandwich"]["face"]["thickness_m"] = -1e-4;
+  expect_error(doc, {"face.thickness_m", "must be positive"});
+  const std::string bom = "\xEF\xBB\xBF";
+  EXPECT_EQ(parse_structure_spec(bom + default_antenna_json(), "bom.json").plates.size(), 5u);
+}
+
 TEST(SpecJson, MalformedJsonAndMissingFile) {
   EXPECT_THROW(parse_structure_spec("{\"name\": ", "broken.json"), ConfigError);
   try {

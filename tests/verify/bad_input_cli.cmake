@@ -146,6 +146,24 @@ foreach(example validation/cantilever_beam validation/clamped_plate_uniform vali
   rtb_bad_input(CheckPasses_${ename} unit 0 "description is valid" config --check ${PROJECT_SOURCE_DIR}/examples/${example}.json)
 endforeach()
 
+# A description without load cases: `rtb static` has nothing to solve (exit 2), so `config --check` refuses it too.
+string(JSON doc REMOVE "${antenna}" load_cases)
+rtb_write_variant(no_load_cases "${doc}")
+rtb_bad_input(CheckNoLoadCases unit 2 "rtb: error: .*no_load_cases.json: load_cases: the description has no load case"
+              config --check ${bad}/no_load_cases.json)
+rtb_bad_input(StaticNoLoadCases unit 2 "rtb: error: .*no_load_cases.json: load_cases: the description has no load case"
+              static --config ${bad}/no_load_cases.json)
+# Values below the floors of bodies/structure_checks.h: accepted by the check before, then a mechanism (exit 3) in
+# `rtb static` (truss shear modulus 1 Pa) or a static solve that ran for minutes (honeycomb core G 1e-300 Pa).
+string(JSON doc SET "${antenna}" beam_materials m55j_box G_Pa 1)
+rtb_write_variant(soft_truss "${doc}")
+rtb_bad_input(CheckSoftTrussShear unit 2 "rtb: error: .*soft_truss.json: beam_materials.m55j_box.G_Pa: 1 Pa is outside \\[100000, 1e\\+13\\] Pa"
+              config --check ${bad}/soft_truss.json)
+string(JSON doc SET "${antenna}" plate_materials reflector_sandwich core G_L_Pa 1e-300)
+rtb_write_variant(soft_core "${doc}")
+rtb_bad_input(StaticSoftCore unit 2 "rtb: error: .*soft_core.json: plate_materials.reflector_sandwich.core.G_L_Pa: 1e-300 Pa is outside"
+              static --config ${bad}/soft_core.json)
+
 # Size: the memory estimate against the machine's available memory, with the limit raised past max_dof: every
 # truss member in 1 000 000 elements is 5e8 degrees of freedom, about 1.5 TB by the estimate.
 set(doc "${antenna}")

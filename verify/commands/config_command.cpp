@@ -16,6 +16,12 @@ ConfigCommandResult run_config_command(const ConfigCommandOptions& o) {
   r.print_default = o.print_default;
   if (o.print_default) return r;
   r.spec = load_spec_or_default(o.check);
+  // `rtb static` solves the description's load cases: without one it has nothing to solve (exit 2), so the check
+  // that promises `static` would run refuses it too.
+  if (r.spec.load_cases.empty()) {
+    throw DescriptionConfigError("load_cases: the description has no load case, so `rtb static` has nothing to "
+                                 "solve; add one (docs/configuration.md, load_cases)");
+  }
   // The validation pass every command runs (bodies/structure_checks.h), on the structure model: plain data,
   // built without the Simbody plant. The model's errors name the file (core/description_error.h); a free
   // rigid-body motion is exit 3, as in `rtb static`.

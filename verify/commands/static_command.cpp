@@ -7,6 +7,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "core/description_error.h"
 #include "core/error.h"
 #include "core/spec_json.h"
 
@@ -23,7 +24,7 @@ std::vector<const LoadCase*> selected_cases(const StructureSpec& spec, const std
       throw ConfigError("--case " + name + ": the description has no load case of that name");
     }
   }
-  if (cases.empty()) throw ConfigError("the description has no load_cases to solve");
+  if (cases.empty()) throw DescriptionConfigError("load_cases: the description has no load case to solve; add one (docs/configuration.md)");
   return cases;
 }
 
