@@ -8,6 +8,8 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdint>
+#include <fmt/core.h>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -521,6 +523,16 @@ StructureSpec load_structure_spec(const std::filesystem::path& file) {
   }
   if (std::filesystem::is_directory(status)) {
     throw ConfigError("configuration file '" + file.string() + "' is a directory: give the path of a JSON description in it");
+  }
+  // A bound on the file before it is read: the default antenna is 0.1 MB; a 100 MB description took 0.55 GB and
+  // 5 s to read (nlohmann's document holds each value several times over), so 16 MB leaves room for any real
+  // structure (plates are meshed from four corners, not listed node by node) and refuses a runaway file.
+  constexpr std::uintmax_t kMaxDescriptionBytes = 16u << 20;
+  const auto bytes = std::filesystem::file_size(file, ec);
+  if (!ec && bytes > kMaxDescriptionBytes) {
+    throw ConfigError(fmt::format("configuration file '{}' is {:.3g} MB, above the 16 MB bound on a description (the "
+                                  "default antenna is 0.1 MB); give the structure's description, not data",
+                                  file.string(), double(bytes) / 1048576.0));
   }
   std::ifstream in(file);
   std::stringstream ss;

@@ -150,14 +150,19 @@ std::filesystem::path scratch_dir() {
   return dir;
 }
 
+// Expects load_structure_spec(path) to throw a ConfigError containing `fragment`.
+void expect_load_error(const std::filesystem::path& path, const char* fragment) {
+  try {
+    load_structure_spec(path);
+    ADD_FAILURE() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+  }
+}
+
 TEST(SpecJson, DirectoryAsDescriptionIsNamedAsSuch) {
   const auto dir = scratch_dir();
-  try {
-    load_structure_spec(dir);
-    ADD_FAILURE() << "a directory was accepted";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos) << e.what();
-  }
+  expect_load_error(dir, "is a directory");
   std::filesystem::remove_all(dir);
 }
 
@@ -222,6 +227,17 @@ TEST(SpecJson, AuditedBadInputsNameTheItem) {
   expect_error(doc, {"face.thickness_m", "must be positive"});
   const std::string bom = "\xEF\xBB\xBF";
   EXPECT_EQ(parse_structure_spec(bom + default_antenna_json(), "bom.json").plates.size(), 5u);
+}
+
+// A file above the 16 MB bound is refused by its size before it is read (a 100 MB one took 0.55 GB to read).
+TEST(SpecJson, OversizedFileIsRefusedBeforeReading) {
+  const auto path = std::filesystem::temp_directory_path() / ("rtb_oversized_" + std::to_string(::getpid()) + ".json");
+  {
+    std::ofstream out(path);
+    out << std::string((16u << 20) + 1, ' ');
+  }
+  expect_load_error(path, "above the 16 MB bound");
+  std::filesystem::remove(path);
 }
 
 TEST(SpecJson, MalformedJsonAndMissingFile) {
