@@ -176,8 +176,10 @@ MountSpec read_mount(const JsonObject& o, const StructureSpec& s, const std::set
     sp.allow_only({"axis", "stiffness_N_per_m"});
     MountSpring k;
     const Eigen::Vector3d a = sp.vec3("axis");
-    if (!(a.norm() > 0)) sp.fail("axis", "must be a non-zero direction");
-    k.axis = a.normalized();
+    // stableNorm: a direction of 1e300 has a finite length (norm() squares it to infinity: a zero axis).
+    const double length = a.stableNorm();
+    if (!(length > 0)) sp.fail("axis", "must be a non-zero direction");
+    k.axis = a / length;
     k.stiffness = sp.positive("stiffness_N_per_m");
     m.springs.push_back(k);
   }

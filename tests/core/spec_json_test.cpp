@@ -225,6 +225,9 @@ TEST(SpecJson, AuditedBadInputsNameTheItem) {
   doc = default_doc();
   doc["plate_materials"]["reflector_sandwich"]["face"]["thickness_m"] = -1e-4;
   expect_error(doc, {"face.thickness_m", "must be positive"});
+  doc = default_doc();  // a huge direction is still a direction: the unit axis, not a zero one (a free motion)
+  doc["mounts"][0]["springs"][0]["axis"] = {1e300, 0.0, 0.0};
+  EXPECT_EQ(parse_structure_spec(doc.dump(), "axis.json").mounts[0].springs[0].axis, Eigen::Vector3d::UnitX());
   const std::string bom = "\xEF\xBB\xBF";
   EXPECT_EQ(parse_structure_spec(bom + default_antenna_json(), "bom.json").plates.size(), 5u);
 }
