@@ -150,14 +150,19 @@ std::filesystem::path scratch_dir() {
   return dir;
 }
 
+// Expects load_structure_spec(path) to throw a ConfigError containing `fragment`.
+void expect_load_error(const std::filesystem::path& path, const char* fragment) {
+  try {
+    load_structure_spec(path);
+    ADD_FAILURE() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+  }
+}
+
 TEST(SpecJson, DirectoryAsDescriptionIsNamedAsSuch) {
   const auto dir = scratch_dir();
-  try {
-    load_structure_spec(dir);
-    ADD_FAILURE() << "a directory was accepted";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos) << e.what();
-  }
+  expect_load_error(dir, "is a directory");
   std::filesystem::remove_all(dir);
 }
 
@@ -177,6 +182,65 @@ TEST(SpecJson, UnreadableFileIsNamedAsSuch) {
   }
   std::filesystem::remove_all(dir);
   if (readable) GTEST_SKIP() << "running as root: every file is readable";
+}
+
+// Bad inputs of the kinds a user makes, each refused naming the item (docs/errors.md): a document that is not an
+// object, an empty file, duplicate names, a plate of three corners, a member between one node, an actuator on a
+// missing node or plate, wrong types and an empty required array element. A UTF-8 byte-order mark is not an error
+// (RFC 8259 lets a parser ignore it; nlohmann skips it), so the default antenna with one still parses.
+TEST(SpecJson, AuditedBadInputsNameTheItem) {
+  EXPECT_THROW(
+      {
+        try {
+          parse_structure_spec("[1, 2, 3]", "array.json");
+        } catch (const ConfigError& e) {
+          EXPECT_NE(std::string(e.what()).find("array.json: the document: expected an object, found array"),
+                    std::string::npos) << e.what();
+          throw;
+        }
+      },
+      ConfigError);
+  EXPECT_THROW(parse_structure_spec("", "empty.json"), ConfigError);
+  auto doc = default_doc();
+  doc["plates"][1]["name"] = "retainer";
+  expect_error(doc, {"plates[1].name", "duplicate plate name 'retainer'"});
+  doc = default_doc();
+  doc["actuators"][1]["name"] = doc["actuators"][0]["name"];
+  expect_error(doc, {"actuators[1].name", "duplicate actuator name"});
+  doc = default_doc();
+  doc["plates"][0]["corners_m"].erase(3);
+  expect_error(doc, {"plates[0].corners_m", "expected four [x, y] corners"});
+  doc = default_doc();
+  doc["truss"]["members"][0]["to"] = doc["truss"]["members"][0]["from"];
+  expect_error(doc, {"truss.members[0].to", "two different nodes"});
+  doc = default_doc();
+  doc["actuators"][0]["truss_node"] = "nowhere";
+  expect_error(doc, {"actuators[0].truss_node", "no truss node named 'nowhere'"});
+  doc = default_doc();
+  doc["actuators"][0]["plate"] = "nowhere";
+  expect_error(doc, {"actuators[0].plate", "no plate named 'nowhere'"});
+  doc = default_doc();
+  doc["plates"][0]["divisions"] = "8x28";
+  expect_error(doc, {"plates[0].divisions", "two integers"});
+  doc = default_doc();
+  doc["plate_materials"]["reflector_sandwich"]["face"]["thickness_m"] = -1e-4;
+  expect_error(doc, {"face.thickness_m", "must be positive"});
+  doc = default_doc();  // a huge direction is still a direction: the unit axis, not a zero one (a free motion)
+  doc["mounts"][0]["springs"][0]["axis"] = {1e300, 0.0, 0.0};
+  EXPECT_EQ(parse_structure_spec(doc.dump(), "axis.json").mounts[0].springs[0].axis, Eigen::Vector3d::UnitX());
+  const std::string bom = "\xEF\xBB\xBF";
+  EXPECT_EQ(parse_structure_spec(bom + default_antenna_json(), "bom.json").plates.size(), 5u);
+}
+
+// A file above the 16 MB bound is refused by its size before it is read (a 100 MB one took 0.55 GB to read).
+TEST(SpecJson, OversizedFileIsRefusedBeforeReading) {
+  const auto path = std::filesystem::temp_directory_path() / ("rtb_oversized_" + std::to_string(::getpid()) + ".json");
+  {
+    std::ofstream out(path);
+    out << std::string((16u << 20) + 1, ' ');
+  }
+  expect_load_error(path, "above the 16 MB bound");
+  std::filesystem::remove(path);
 }
 
 TEST(SpecJson, MalformedJsonAndMissingFile) {
