@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <unordered_set>
 #include <vector>
 
 #include "core/error.h"
@@ -16,9 +17,11 @@ namespace {
 
 using json = nlohmann::json;
 
-// Follows the path of the value being read; on the first error records the byte offset and that path.
+// Follows the path of the value being read; on the first error records the byte offset and that path, and (when
+// asked) stops at the first key met twice in one object, recording its path.
 class PathTracker : public nlohmann::json_sax<json> {
  public:
+  explicit PathTracker(bool stop_at_duplicate_key = false) : stop_at_duplicate_(stop_at_duplicate_key) {}
   bool null() override { return value(); }
   bool boolean(bool) override { return value(); }
   bool number_integer(number_integer_t) override { return value(); }
@@ -29,7 +32,9 @@ class PathTracker : public nlohmann::json_sax<json> {
   bool start_object(std::size_t) override { return open(false); }
   bool key(string_t& k) override {
     frames_.back().key = k;
-    return true;
+    if (!stop_at_duplicate_ || frames_.back().keys.insert(k).second) return true;
+    duplicate_ = current_path();  // a key met twice in one object: JSON readers keep only one of the two
+    return false;
   }
   bool end_object() override { return close(); }
   bool start_array(std::size_t) override { return open(true); }
@@ -44,12 +49,14 @@ class PathTracker : public nlohmann::json_sax<json> {
   std::size_t position() const { return position_; }
   const std::string& token() const { return token_; }
   const std::string& path() const { return path_; }
+  const std::string& duplicate() const { return duplicate_; }
 
  private:
   struct Frame {
     bool array = false;
     long index = -1;  // elements of an array begun so far, minus one
     std::string key;
+    std::unordered_set<std::string> keys;  // of an object, met so far
   };
   bool value() {
     if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
@@ -57,7 +64,7 @@ class PathTracker : public nlohmann::json_sax<json> {
   }
   bool open(bool array) {
     value();
-    frames_.push_back({array, -1, {}});
+    frames_.push_back({array, -1, {}, {}});
     return true;
   }
   bool close() {
@@ -75,9 +82,10 @@ class PathTracker : public nlohmann::json_sax<json> {
     }
     return p;
   }
+  bool stop_at_duplicate_ = false;
   std::vector<Frame> frames_;
   std::size_t position_ = 0;
-  std::string token_, path_;
+  std::string token_, path_, duplicate_;
 };
 
 // nlohmann's message without its "[json.exception.parse_error.101] parse error at line L, column C: " prefix.
@@ -89,11 +97,23 @@ std::string plain_message(const json::exception& e) {
   return w.rfind("parse error at line", 0) == 0 && at != std::string::npos ? w.substr(at + 2) : w;
 }
 
+// A key written twice in one object would silently lose one of its values: refused, naming the key path.
+void refuse_duplicate_keys(const std::string& text, const std::string& origin) {
+  PathTracker tracker(true);
+  json::sax_parse(text, &tracker);
+  if (tracker.duplicate().empty()) return;
+  throw ConfigError(fmt::format("{} ({}): the key appears twice in the same object, and only one of its values "
+                                "would be used; keep one",
+                                origin, tracker.duplicate()));
+}
+
 }  // namespace
 
 nlohmann::json parse_json_text(const std::string& text, const std::string& origin) {
   try {
-    return json::parse(text);
+    json doc = json::parse(text);
+    refuse_duplicate_keys(text, origin);
+    return doc;
   } catch (const json::exception& e) {  // parse_error, or out_of_range 406 (a number overflowing a double)
     PathTracker tracker;
     json::sax_parse(text, &tracker);

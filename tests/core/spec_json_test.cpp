@@ -120,6 +120,19 @@ TEST(SpecJson, OverflowingCoordinateNamesTheArrayElement) {
   EXPECT_NE(msg.find("truss.nodes[3].position_m[2]"), std::string::npos) << msg;
 }
 
+TEST(SpecJson, AKeyWrittenTwiceInOneObjectIsRefusedNamingItsPath) {
+  // JSON parsers keep one of the two values silently; the same key in different objects (every plate has a name)
+  // is legal and read by every other test from the default description.
+  for (const auto& [pointer, path] : {std::pair<std::string, std::string>{"/plates/1/name", "plates[1].name"},
+                                      {"/plate_materials/reflector_sandwich/face/E_Pa",
+                                       "plate_materials.reflector_sandwich.face.E_Pa"}}) {
+    const std::string key = path.substr(path.rfind('.') + 1);
+    const auto [text, line] = text_with_literal(pointer, "1, \"" + key + "\": 2");
+    const auto msg = error_of(text);
+    EXPECT_NE(msg.find("test.json (" + path + "): the key appears twice"), std::string::npos) << msg;
+  }
+}
+
 TEST(SpecJson, NanAndInfinityAreRefusedNamingTheKey) {
   for (const char* token : {"NaN", "Infinity", "-Infinity"}) {
     const auto [text, line] = text_with_literal("/plates/1/corners_m/2/0", token);
