@@ -28,9 +28,10 @@ inline constexpr double kMaxCte = 1e-3;           // [1/K]
 inline constexpr double kMaxStackStiffness = 1e12;  // [N/m]
 // The floors of the same values: below them an element's stiffness falls under 1e-10 of its neighbours' (the
 // static solver's singularity test, static_solver.cpp), so `rtb static` sees a mechanism where `config --check`
-// saw a supported structure, or Newton stalls (a honeycomb core of G = 1 Pa). Each floor is the smallest value
-// found to run `rtb static` and `rtb modes` on the default antenna, divided by ten or more, and lies far below
-// any structural material or part: moduli from 1e5 Pa (a tenth of a soft elastomer's 1e6 Pa; the truss at G =
+// saw a supported structure, or Newton stalls (a honeycomb core of G = 1 Pa). Each floor lies at a tenth or less of
+// the softest or thinnest real material or part of its kind, so no real description is refused, and above every
+// value seen to fail on the default antenna (values between the floor and the failures ran, and are refused only
+// because nothing real is that soft): moduli from 1e5 Pa (a tenth of a soft elastomer's 1e6 Pa; the truss at G =
 // 1 Pa was a mechanism, 1e3 Pa ran), plate layer thicknesses from 1e-5 m (a third of a 30 um thin ply; 1e-6 m
 // ran), beam section widths and heights from 1e-3 m (a 1 mm rod; the truss at 0.1 mm was a mechanism) and box
 // walls from 1e-4 m, stack stiffness from 1e5 N/m (a hundredth of the smallest multilayer stack's 10 N/um; 1e3

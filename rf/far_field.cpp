@@ -85,6 +85,7 @@ double gain_at(const ApertureField& a, double u, double v) { return std::norm(fa
 Eigen::VectorXcd far_field_along_line(const ApertureField& a, const Eigen::Vector2d& origin, const Eigen::Vector2d& d,
                                       double t0, double dt, int n) {
   if (n < 0) throw InternalError(fmt::format("far_field_along_line: {} directions", n));
+  check_aperture(a);  // O(N) beside the O(n N) sum: arrays of unequal size would be read out of bounds
   const double k = 2.0 * M_PI / a.wavelength;
   const Eigen::Index N = a.x.size();
   // The terms of the current direction (re, im) and each sample's step factor r_i.

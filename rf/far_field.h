@@ -48,7 +48,8 @@ double gain_at(const ApertureField& aperture, double u, double v);
 // of its phase k dt (d.x_i) adds 4 u |k dt (d.x_i)|; m steps from a seed therefore move each term by at most
 // m (sqrt(5) + 2 sqrt(2) + 4 max_i |k dt (d.x_i)|) u |w_i| to first order, so
 //   |F_recurrence - F_direct| <= (1 + cos theta) / 2 * (kLineReseed - 1) (5.1 + 4 max_i |k dt (d.x_i)|) u sum_i |w_i|
-// beyond the two summations' own round-off (w_i = a_i A_i, tests/rf/far_field_line_test.cpp). `direction` need
+// beyond the two summations' own round-off and the rounding of the seed's terms, which the recurrence carries, and
+// of the direct evaluation's (w_i = a_i A_i, tests/rf/far_field_line_test.cpp). `direction` need
 // not be a unit vector; every direction must have u^2 + v^2 <= 1 (ConfigError otherwise).
 inline constexpr int kLineReseed = 64;
 Eigen::VectorXcd far_field_along_line(const ApertureField& aperture, const Eigen::Vector2d& origin,

@@ -15,9 +15,10 @@ namespace {
 
 constexpr double kU = std::numeric_limits<double>::epsilon() / 2;  // unit round-off 2^-53
 
-// The bound of rf/far_field.h for the line (origin + t direction) over `a`, plus the direct evaluation's own
-// rounding per term: its phase k (u x + v y - delta), of modulus <= phi_max, is rounded to within 4 u phi_max, and
-// sincos adds 2 sqrt(2) u; both summations of N terms add at most N u sum |w| each (recursive summation, Higham,
+// The bound of rf/far_field.h for the line (origin + t direction) over `a`, plus the rounding per term of the two
+// exact evaluations the recurrence is compared through, the seed's (whose terms it carries) and the direct one at
+// the direction: each term's phase k (u x + v y - delta), of modulus <= phi_max, is rounded to within 4 u phi_max,
+// and sincos adds 2 sqrt(2) u, so twice that; both summations of N terms add at most N u sum |w| each (recursive summation, Higham,
 // "Accuracy and Stability of Numerical Algorithms", 2nd ed., 2002, Sec. 4.2).
 double line_bound(const ApertureField& a, const Eigen::Vector2d& origin, const Eigen::Vector2d& d, double t0, double dt,
                   int n, double ob) {
@@ -32,7 +33,7 @@ double line_bound(const ApertureField& a, const Eigen::Vector2d& origin, const E
     sum_w += std::abs(a.amplitude[i] * a.area[i]);
   }
   const double drift = (kLineReseed - 1) * (std::sqrt(5.0) + 2 * std::sqrt(2.0) + 4 * step);
-  const double direct = 4 * phase + 2 * std::sqrt(2.0);
+  const double direct = 2 * (4 * phase + 2 * std::sqrt(2.0));  // the seed's terms and the direct one's
   return ob * (drift + direct + 2.0 * double(a.x.size())) * kU * sum_w;
 }
 

@@ -97,8 +97,8 @@ TEST(CampaignSweep, AnotherCampaignInTheSameFolderIsRefused) {
 
 // analyses.deployment: each row of a design carries the figures of the design's own deployment sequence, the run
 // `rtb deploy` makes (bodies/deployment.h), the same on every row (the deployment depends on neither season nor
-// hour). A contract, so the cells are compared as text at the table's 9 significant digits; the simulation is
-// deterministic (fixed-step event handling on the same description), so equality is exact.
+// hour). A contract, so the cells are compared as text at the table's 9 significant digits; both sides run the same
+// deterministic code on the same description (the adaptive integrator takes the same steps), so equality is exact.
 TEST(CampaignDeployment, EveryRowCarriesTheDesignsDeploymentFigures) {
   const std::string text = R"({"name": "dep", "axes": {"hours": [0, 12]}, "analyses": {"deployment": {}},
     "outputs": {"plots": false}})";

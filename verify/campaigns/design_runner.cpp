@@ -121,7 +121,8 @@ struct DesignRunner::Impl {
     for (const auto& p : r.plates) rms = std::max(rms, p.deployed_rms);
     deployment = {std::to_string(r.hinges.size()), std::to_string(latched), latched > 0 ? cell(last_lock) : "",
                   cell(impulse), force >= 0 ? cell(force) : "", cell(rms * 1e6),
-                  c.deployment.sweep_check ? cell(r.clearance.min_clearance * 1e3) : "",
+                  // +inf when no pair of plates was checked (fewer than two plates): no clearance, an empty cell
+                  c.deployment.sweep_check && std::isfinite(r.clearance.min_clearance) ? cell(r.clearance.min_clearance * 1e3) : "",
                   c.deployment.sweep_check ? (r.clearance.contact ? "1" : "0") : ""};
     return deployment;
   }

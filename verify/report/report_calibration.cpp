@@ -19,8 +19,13 @@ void calibration_section(Report& rep, ReportContext& ctx, const std::string& pla
     const int on_plate = int(std::count_if(ctx.model().actuators.begin(), ctx.model().actuators.end(), [&](const auto& a) {
       return ctx.spec.plates[std::size_t(a.plate)].name == plate;
     }));
-    if (on_plate == paper_controller_data().Z.rows())
-      known.z_nodal = &ctx.measurements->plate_models(ctx.plant, ctx.solver, plate, kPlateModelModes).measured_nodal;
+    // The plate models' failure is the approximate-models section's to report: here the calibration measures Z.
+    try {
+      if (on_plate == paper_controller_data().Z.rows())
+        known.z_nodal = &ctx.measurements->plate_models(ctx.plant, ctx.solver, plate, kPlateModelModes).measured_nodal;
+    } catch (const ConfigError&) {
+      known.z_nodal = nullptr;
+    }
     const auto c = paper_calibration(ctx.plant, ctx.solver, plate, 5, ctx.measurements, known);
     rep.json["calibration"] = calibration_json(c);
     rep.md << "Each figure the paper prints about its lower-left plate beside RTB's on this antenna "
